@@ -2,15 +2,24 @@
 
    fix ID group sph/xsph psi <psi> [solid <group>]
 
-   Integrates the liquid group like LAMMPS's fix sph (velocity Verlet; density by
-   the continuity rate drho; vest = the velocity extrapolated to the time of the
-   force computation), but moves particles with the XSPH velocity
+   Integrates the liquid group with velocity Verlet, the density by the continuity
+   rate drho (Eq. 3.15), vest = the velocity extrapolated to the time of the force
+   computation (as LAMMPS's fix sph does), and moves particles with the XSPH velocity
        dr_i/dt = v_i + psi sum_j 2 m_j (v_j - v_i) W_ij / (rho_i + rho_j)     (Eq. 3.20)
    in the standard Monaghan sign (MODEL.md corrects the thesis's (v_i - v_j)).
    The sum is computed by pair_style sph/tait in its force loop (liquid pairs only).
    Solids are never integrated here: they are fixed, or moved by fix move; the
    'solid' group has its vest set to v after every integration so that the pair
-   styles see the prescribed wall velocity. */
+   styles see the prescribed wall velocity.
+
+   Density: LAMMPS's fix sph computes the forces at x(t+dt) with rho(t+dt/2), half a
+   step behind; for sound waves that lag is a negative damping of rate ~ omega^2 dt/4,
+   and without enough artificial viscosity a liquid at rest blows up from round-off
+   (tests/test_tait.py::test_acoustic_stability shows it).  Here, like vest, the
+   density seen by the force computation is extrapolated to the time of x:
+       rho_half = rho(t) + dt/2 drho(t),  rho = rho(t) + dt drho(t)   (initial_integrate)
+       rho(t+dt) = rho_half + dt/2 drho(t+dt)                         (final_integrate)
+   so the pressure is in phase with the positions. */
 
 #include "fix_sph_xsph.h"
 
@@ -18,6 +27,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "memory.h"
 #include "pair.h"
 #include "update.h"
 
@@ -30,7 +40,7 @@ using namespace FixConst;
 
 FixCapsphXSPH::FixCapsphXSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), psi(0.0), dtv(0.0), dtf(0.0), solid_group(-1), solid_groupbit(0),
-    xsph_ptr(nullptr)
+    xsph_ptr(nullptr), rho_half(nullptr)
 {
   if (!atom->rho_flag || !atom->vest_flag || !atom->drho)
     error->all(FLERR, "fix sph/xsph requires atom_style sph (per-atom rho, drho and vest)");
@@ -54,6 +64,14 @@ FixCapsphXSPH::FixCapsphXSPH(LAMMPS *lmp, int narg, char **arg) :
   if (solid_groupbit & groupbit)
     error->all(FLERR, "fix sph/xsph: the solid group must not overlap the integrated group");
   time_integrate = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+}
+
+FixCapsphXSPH::~FixCapsphXSPH()
+{
+  atom->delete_callback(id, Atom::GROW);
+  memory->destroy(rho_half);
 }
 
 int FixCapsphXSPH::setmask()
@@ -122,7 +140,9 @@ void FixCapsphXSPH::initial_integrate(int)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / mass[type[i]];
-    rho[i] += dtf * drho[i];    // half step of the continuity equation (Eq. 3.15)
+    // continuity (Eq. 3.15): half step kept, full-step estimate for the forces
+    rho_half[i] = rho[i] + dtf * drho[i];
+    rho[i] += 2.0 * dtf * drho[i];
 
     // velocity extrapolated to t + dt, for the velocity-dependent pair terms
     vest[i][0] = v[i][0] + 2.0 * dtfm * f[i][0];
@@ -169,7 +189,7 @@ void FixCapsphXSPH::final_integrate()
     v[i][0] += dtfm * f[i][0];
     v[i][1] += dtfm * f[i][1];
     v[i][2] += dtfm * f[i][2];
-    rho[i] += dtf * drho[i];
+    rho[i] = rho_half[i] + dtf * drho[i];
   }
 }
 
@@ -177,4 +197,33 @@ void FixCapsphXSPH::reset_dt()
 {
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCapsphXSPH::grow_arrays(int nmax)
+{
+  memory->grow(rho_half, nmax, "sph/xsph:rho_half");
+}
+
+void FixCapsphXSPH::copy_arrays(int i, int j, int)
+{
+  rho_half[j] = rho_half[i];
+}
+
+int FixCapsphXSPH::pack_exchange(int i, double *buf)
+{
+  buf[0] = rho_half[i];
+  return 1;
+}
+
+int FixCapsphXSPH::unpack_exchange(int nlocal, double *buf)
+{
+  rho_half[nlocal] = buf[0];
+  return 1;
+}
+
+double FixCapsphXSPH::memory_usage()
+{
+  return (double) atom->nmax * sizeof(double);
 }

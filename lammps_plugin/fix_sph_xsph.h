@@ -10,6 +10,7 @@ namespace LAMMPS_NS {
 class FixCapsphXSPH : public Fix {
  public:
   FixCapsphXSPH(class LAMMPS *, int, char **);
+  ~FixCapsphXSPH() override;
   int setmask() override;
   void init() override;
   void setup_pre_force(int) override;
@@ -17,12 +18,18 @@ class FixCapsphXSPH : public Fix {
   void post_integrate() override;
   void final_integrate() override;
   void reset_dt() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  double memory_usage() override;
 
  protected:
   double psi;             // XSPH coefficient, 0 <= psi <= 1
   double dtv, dtf;
   int solid_group, solid_groupbit;    // prescribed solids: vest follows v
   double ***xsph_ptr;     // the pair style's per-atom XSPH sum (pointer to its array)
+  double *rho_half;       // rho at t + dt/2 during a step (migrates with the atom)
   void copy_vest(int groupbit_);
 };
 
