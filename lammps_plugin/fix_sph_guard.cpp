@@ -129,14 +129,16 @@ void FixCapsphGuard::check(bool at_setup)
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
 
-  // kind of failure (0 = none): 1 non-finite, 2 density, 3 leaving the box
+  // kind of failure (0 = none): 1 non-finite state, 2 density, 3 leaving the box,
+  // 4 non-finite force.  The state is checked over all particles before the forces,
+  // so that the particle that went bad is named rather than a neighbour it poisoned.
   int kind = 0;
   tagint badtag = 0;
   int badi = -1;
   for (int i = 0; i < nlocal && !kind; i++) {
     if (!(mask[i] & groupbit)) continue;
     bool finite = std::isfinite(rho[i]);
-    for (int d = 0; d < 3; d++) finite = finite && std::isfinite(x[i][d]) && std::isfinite(v[i][d]) && std::isfinite(f[i][d]);
+    for (int d = 0; d < 3; d++) finite = finite && std::isfinite(x[i][d]) && std::isfinite(v[i][d]);
     if (!finite) {
       kind = 1;
     } else {
@@ -148,13 +150,18 @@ void FixCapsphGuard::check(bool at_setup)
         if (xn < domain->boxlo[d] || xn > domain->boxhi[d]) kind = 3;
       }
     }
-    if (kind) {
-      badtag = tag[i];
+    if (kind) badi = i;
+  }
+  for (int i = 0; i < nlocal && !kind; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (!std::isfinite(f[i][0]) || !std::isfinite(f[i][1]) || !std::isfinite(f[i][2])) {
+      kind = 4;
       badi = i;
     }
   }
-  // smallest offending ID over all ranks
-  double mine[2] = {kind ? (double) badtag : 1.0e300, (double) comm->me};
+  if (kind) badtag = tag[badi];
+  // state failures (1-3) before force failures (4), then the smallest ID, over all ranks
+  double mine[2] = {kind ? (kind == 4 ? 1.0e200 : 0.0) + (double) badtag : 1.0e300, (double) comm->me};
   double best[2];
   MPI_Allreduce(mine, best, 1, MPI_2DOUBLE_PRECISION, MPI_MINLOC, world);
   if (best[0] < 1.0e300) {
@@ -171,7 +178,8 @@ void FixCapsphGuard::check(bool at_setup)
     }
     MPI_Bcast(info, 9, MPI_DOUBLE, owner, world);
     const int k = (int) info[8];
-    if (k == 1) report(k, info, "has a non-finite position, velocity, force or density (the run went unstable)");
+    if (k == 1) report(k, info, "has a non-finite position, velocity or density (the run went unstable)");
+    else if (k == 4) report(k, info, "has a non-finite force (the run went unstable)");
     else if (k == 2)
       report(k, info, fmt::format("has density outside the limit [{}, {}] rho0 (a density jump: "
                                   "the run went unstable, or dt or c is too small for the forces)",

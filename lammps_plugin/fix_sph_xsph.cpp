@@ -24,6 +24,7 @@
 #include "fix_sph_xsph.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
@@ -119,6 +120,9 @@ void FixCapsphXSPH::copy_vest(int bits)
 void FixCapsphXSPH::setup_pre_force(int)
 {
   copy_vest(groupbit | solid_groupbit);
+  // ghosts were made before vest was set: bring their vest (and rho) up to date,
+  // or the first force call sees stale velocities across subdomain and periodic faces
+  comm->forward_comm();
 }
 
 /* ---------------------------------------------------------------------- */

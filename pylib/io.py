@@ -159,3 +159,55 @@ def frames(path: str, columns=DEFAULT_COLUMNS, start=None, stop=None, step=None)
     u = universe(path, columns)
     for ts in u.trajectory[start:stop:step]:
         yield frame(u, ts, head["lo"], dt, times)
+
+
+def write_meta(run_dir: str, meta: dict) -> str:
+    """Write ``meta`` as ``run_dir/meta.json`` (used by tests and by converters)."""
+    os.makedirs(run_dir, exist_ok=True)
+    path = os.path.join(run_dir, "meta.json")
+    with open(path, "w") as fh:
+        json.dump(meta, fh, indent=1)
+    return path
+
+
+def write_dump(path: str, frames_, lo, hi, boundary="pp ff pp",
+               columns=("id", "type", "x", "y", "z", "vx", "vy", "vz") + DEFAULT_COLUMNS) -> str:
+    """Write frames as a LAMMPS custom text dump, the format the decks write.
+
+    ``frames_`` is an iterable of dicts with ``step`` and one array per column
+    (``x``, ``y``, ``z`` ... may be given together as ``pos`` (n, 3) and ``vx`` ...
+    as ``vel`` (n, 3)); ``id`` defaults to 1..n and ``type`` to 1.  Rows are
+    written sorted by id, as ``dump_modify sort id`` does."""
+    with open(path, "w") as fh:
+        for fr in frames_:
+            cols = dict(fr)
+            n = len(cols["pos"]) if "pos" in cols else len(cols["x"])
+            for key, names in (("pos", ("x", "y", "z")), ("vel", ("vx", "vy", "vz"))):
+                if key in cols:
+                    arr = np.asarray(cols.pop(key), dtype=float)
+                    for d, name in enumerate(names):
+                        cols[name] = arr[:, d]
+            cols.setdefault("id", np.arange(1, n + 1))
+            cols.setdefault("type", np.ones(n, dtype=int))
+            order = np.argsort(cols["id"])
+            fh.write(f"ITEM: TIMESTEP\n{int(cols.get('step', 0))}\n"
+                     f"ITEM: NUMBER OF ATOMS\n{n}\nITEM: BOX BOUNDS {boundary}\n")
+            for d in range(3):
+                fh.write(f"{lo[d]:.16e} {hi[d]:.16e}\n")
+            fh.write("ITEM: ATOMS " + " ".join(columns) + "\n")
+            table = [np.asarray(cols[c])[order] if c in cols else np.zeros(n) for c in columns]
+            for row in zip(*table):
+                fh.write(" ".join(str(int(v)) if c in ("id", "type") else repr(float(v))
+                                  for c, v in zip(columns, row)) + "\n")
+    return path
+
+
+def read_table(path: str, names) -> dict:
+    """Numeric columns of a LAMMPS text output (``fix ave/time``, ``fix print``) by position.
+
+    Lines starting with ``#`` are comments; ``names`` names the columns in order."""
+    rows = [line.split() for line in open(path) if line.strip() and not line.lstrip().startswith("#")]
+    data = np.array([[float(v) for v in r] for r in rows], dtype=float).reshape(-1, len(rows[0]) if rows else len(names))
+    if data.shape[1] < len(names):
+        raise MissingColumnError(f"{path}: {data.shape[1]} columns, expected {len(names)}: {' '.join(names)}")
+    return {name: data[:, k] for k, name in enumerate(names)}

@@ -1,0 +1,39 @@
+"""A small fixed configuration of liquid (type 1) and solid (types 2, 3) particles."""
+import numpy as np
+
+L0 = 2.5e-5
+NX = NY = 12
+H = 1.5 * L0          # small h so that every cutoff is below half the periodic box
+M = {1: 1000.0 * L0 * L0, 2: 1000.0 * L0 * L0, 3: 1500.0 * L0 * L0}
+
+
+def make(seed=7):
+    rng = np.random.default_rng(seed)
+    gx, gy = np.meshgrid(np.arange(NX), np.arange(NY), indexing="ij")
+    x = np.zeros((NX * NY, 3))
+    x[:, 0] = (gx.ravel() + 0.5) * L0
+    x[:, 1] = (gy.ravel() + 0.5) * L0
+    types = np.ones(NX * NY, int)
+    types[gy.ravel() < 3] = 2
+    types[gy.ravel() >= NY - 3] = 3
+    liquid = types == 1
+    x[liquid, :2] += rng.uniform(-0.25, 0.25, (liquid.sum(), 2)) * L0
+    v = np.zeros_like(x)
+    v[liquid, :2] = rng.normal(0, 0.05, (liquid.sum(), 2))
+    v[types == 3, 0] = 0.02          # a moving substrate
+    rho = np.where(liquid, rng.uniform(985.0, 1025.0, len(x)), 1000.0)
+    return x, v, rho, types
+
+
+def write_data(path, x, v, rho, types):
+    with open(path, "w") as fh:
+        fh.write("capsph style-test configuration\n\n")
+        fh.write(f"{len(x)} atoms\n3 atom types\n\n")
+        fh.write(f"0 {NX * L0} xlo xhi\n0 {NY * L0} ylo yhi\n{-0.5 * L0} {0.5 * L0} zlo zhi\n\n")
+        fh.write("Masses\n\n" + "".join(f"{t} {M[t]}\n" for t in (1, 2, 3)) + "\n")
+        fh.write("Atoms # sph\n\n")
+        for k in range(len(x)):
+            fh.write(f"{k + 1} {types[k]} {rho[k]} 0.0 1.0 {x[k, 0]} {x[k, 1]} 0.0\n")
+        fh.write("\nVelocities\n\n")
+        for k in range(len(x)):
+            fh.write(f"{k + 1} {v[k, 0]} {v[k, 1]} 0.0\n")

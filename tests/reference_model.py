@@ -1,0 +1,202 @@
+"""An independent numpy implementation of the capsph pair styles (MODEL.md), O(N^2).
+
+The style tests compare LAMMPS + the plugin against these functions, so that each
+force, density rate, energy and virial is checked against the equations rather than
+against numbers the plugin once produced.  Minimum-image periodicity in x and y.
+"""
+import numpy as np
+
+SIGMA = {  # kernel normalisation sigma_d (W = sigma_d / h^d f(q))
+    ("gaussian", 2): 1 / np.pi, ("gaussian", 3): np.pi ** -1.5,
+    ("wendland2", 2): 7 / (4 * np.pi), ("wendland2", 3): 21 / (16 * np.pi),
+    ("cubic", 2): 10 / (7 * np.pi), ("cubic", 3): 1 / np.pi,
+}
+SUPPORT = {"gaussian": 3.0, "wendland2": 2.0, "cubic": 2.0}
+
+
+def kernel_f_df(kind, q):
+    """f(q) and f'(q) of Eq. 3.7 (Gaussian) and the compact kernels."""
+    q = np.asarray(q, float)
+    if kind == "gaussian":
+        f = np.exp(-q * q)
+        return f, -2 * q * f
+    if kind == "wendland2":
+        a = np.clip(1 - q / 2, 0, None)
+        return a ** 4 * (1 + 2 * q), -5 * q * a ** 3
+    if kind == "cubic":
+        f = np.where(q < 1, 1 - 1.5 * q ** 2 + 0.75 * q ** 3, np.where(q < 2, 0.25 * (2 - q) ** 3, 0.0))
+        df = np.where(q < 1, -3 * q + 2.25 * q ** 2, np.where(q < 2, -0.75 * (2 - q) ** 2, 0.0))
+        return f, df
+    raise ValueError(kind)
+
+
+def spline_we(q):
+    """Eq. 3.26: the dimensionless IPF spline and its derivative."""
+    q = np.asarray(q, float)
+    we = np.where(q <= 1, 1 - 1.5 * q ** 2 + 0.75 * q ** 3, np.where(q <= 2, 0.25 * (2 - q) ** 3, 0.0))
+    dwe = np.where(q <= 1, -3 * q + 2.25 * q ** 2, np.where(q <= 2, -0.75 * (2 - q) ** 2, 0.0))
+    return we, dwe
+
+
+def mk_wt(q):
+    """Monaghan-Kajtar Wt(q) = (1 + 2.5 q + 2 q^2)(2 - q)^5, q < 2."""
+    q = np.asarray(q, float)
+    return np.where(q < 2, (1 + 2.5 * q + 2 * q * q) * (2 - q) ** 5, 0.0)
+
+
+def mk_potential(q):
+    """G(q) = int_q^2 Wt(s)/s ds, by quadrature (independent of the plugin's closed form)."""
+    from scipy.integrate import quad
+    return np.array([quad(lambda s: float(mk_wt(s)) / s, qq, 2.0)[0] if qq < 2 else 0.0
+                     for qq in np.atleast_1d(q)])
+
+
+def pairs(x, box):
+    """All i < j pairs with minimum-image separation vectors r_ij = x_i - x_j."""
+    n = len(x)
+    i, j = np.triu_indices(n, 1)
+    d = x[i] - x[j]
+    for k in range(2):
+        if box is not None:
+            L = box[k]
+            d[:, k] -= L * np.round(d[:, k] / L)
+    return i, j, d
+
+
+def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim=2, boundary="mirror"):
+    """sph/tait: forces, drho and virial.  coeff[(ti,tj)] = (rho0, c, alpha, beta) or None."""
+    n = len(x)
+    f = np.zeros((n, 3))
+    drho = np.zeros(n)
+    vir = np.zeros(6)
+    rho0 = {}
+    csound = {}
+    for (a, b), cf in coeff.items():
+        if cf is None:
+            continue
+        for t in (a, b):
+            rho0[t], csound[t] = cf[0], cf[1]
+
+    def pfac(k):
+        t = types[k]
+        if t not in rho0:
+            return 0.0
+        rs = max(rho[k], rho0[t]) if floor else rho[k]
+        B = csound[t] ** 2 * rho0[t] / 7
+        return B * ((rs / rho0[t]) ** 7 - 1) / rho[k] ** 2
+
+    i, j, d = pairs(x, box)
+    r = np.linalg.norm(d, axis=1)
+    sig = SIGMA[(kind, dim)] / h ** dim
+    for p in range(len(i)):
+        a, b = i[p], j[p]
+        key = (min(types[a], types[b]), max(types[a], types[b]))
+        cf = coeff.get(key)
+        if cf is None or r[p] >= SUPPORT[kind] * h:
+            continue
+        _, alpha, beta = cf[1], cf[2], cf[3]
+        q = r[p] / h
+        _, df = kernel_f_df(kind, q)
+        fw = sig * df / h / r[p]                  # (dW/dr)/r
+        pa, pb = pfac(a), pfac(b)
+        sa, sb = types[a] in solid, types[b] in solid
+        if boundary == "mirror":
+            if sb and not sa:
+                pb = pa
+            elif sa and not sb:
+                pa = pb
+        dv = v[a] - v[b]
+        vdotr = dv @ d[p]
+        pi = 0.0
+        if vdotr < 0:
+            mu = h * vdotr / (r[p] ** 2 + 0.01 * h * h)
+            cbar = 0.5 * (csound[types[a]] + csound[types[b]])
+            pi = (-alpha * cbar * mu + beta * mu * mu) / (0.5 * (rho[a] + rho[b]))
+        ma, mb = mass[types[a]], mass[types[b]]
+        fpair = -ma * mb * (pa + pb + pi) * fw
+        f[a] += fpair * d[p]
+        f[b] -= fpair * d[p]
+        drho[a] += mb * vdotr * fw
+        drho[b] += ma * vdotr * fw
+        vir += fpair * np.array([d[p, 0] ** 2, d[p, 1] ** 2, d[p, 2] ** 2,
+                                 d[p, 0] * d[p, 1], d[p, 0] * d[p, 2], d[p, 1] * d[p, 2]])
+    return f, drho, vir
+
+
+def ipf(x, types, box, h, alpha, C=0.0, D=6e-4, h1=0.5, h2=1.5):
+    """sph/ipf: forces, energy and virial.  alpha[(ti,tj)] in J (missing: no force)."""
+    n = len(x)
+    f = np.zeros((n, 3))
+    e = 0.0
+    vir = np.zeros(6)
+    H1, H2 = h1 * h, h2 * h
+    i, j, d = pairs(x, box)
+    r = np.linalg.norm(d, axis=1)
+    for p in range(len(i)):
+        a, b = i[p], j[p]
+        key = (min(types[a], types[b]), max(types[a], types[b]))
+        al = alpha.get(key, 0.0)
+        if al == 0.0:
+            continue
+        we1, dwe1 = spline_we(r[p] / H1) if C else (0.0, 0.0)
+        we2, dwe2 = spline_we(r[p] / H2)
+        u = al * (C * we1 - D * we2)
+        dudr = al * (C * dwe1 / H1 - D * dwe2 / H2)
+        fpair = -dudr / r[p]
+        f[a] += fpair * d[p]
+        f[b] -= fpair * d[p]
+        e += u
+        vir += fpair * np.array([d[p, 0] ** 2, d[p, 1] ** 2, d[p, 2] ** 2,
+                                 d[p, 0] * d[p, 1], d[p, 0] * d[p, 2], d[p, 1] * d[p, 2]])
+    return f, e, vir
+
+
+def wall(x, types, mass, box, coeff):
+    """sph/wall: coeff[(ti,tj)] = (K, beta_w, h_w).  Forces, energy, virial."""
+    n = len(x)
+    f = np.zeros((n, 3))
+    e = 0.0
+    vir = np.zeros(6)
+    i, j, d = pairs(x, box)
+    r = np.linalg.norm(d, axis=1)
+    for p in range(len(i)):
+        a, b = i[p], j[p]
+        key = (min(types[a], types[b]), max(types[a], types[b]))
+        cf = coeff.get(key)
+        if cf is None or r[p] >= 2 * cf[2]:
+            continue
+        K, bw, hw = cf
+        ma, mb = mass[types[a]], mass[types[b]]
+        mu = 2 * ma * mb / (ma + mb)
+        q = r[p] / hw
+        fpair = mu * K / bw * float(mk_wt(q)) / r[p] ** 2
+        f[a] += fpair * d[p]
+        f[b] -= fpair * d[p]
+        e += mu * K / bw * float(mk_potential(q)[0])
+        vir += fpair * np.array([d[p, 0] ** 2, d[p, 1] ** 2, d[p, 2] ** 2,
+                                 d[p, 0] * d[p, 1], d[p, 0] * d[p, 2], d[p, 1] * d[p, 2]])
+    return f, e, vir
+
+
+def ivf(x, v, types, box, coeff, dim=2):
+    """sph/ivf: coeff[(ti,tj)] = (L0, eta*).  F_i = -(S/(L0/2)) eta* (v_i - v_j), r <= L0."""
+    n = len(x)
+    f = np.zeros((n, 3))
+    vir = np.zeros(6)
+    i, j, d = pairs(x, box)
+    r = np.linalg.norm(d, axis=1)
+    for p in range(len(i)):
+        a, b = i[p], j[p]
+        key = (min(types[a], types[b]), max(types[a], types[b]))
+        cf = coeff.get(key)
+        if cf is None or r[p] > cf[0]:
+            continue
+        L0, es = cf
+        S = L0 if dim == 2 else L0 * L0
+        fv = -S * es / (0.5 * L0) * (v[a] - v[b])
+        f[a] += fv
+        f[b] -= fv
+        dd = d[p]
+        vir += np.array([dd[0] * fv[0], dd[1] * fv[1], dd[2] * fv[2],
+                         dd[0] * fv[1], dd[0] * fv[2], dd[1] * fv[2]])
+    return f, vir
