@@ -85,7 +85,9 @@ class DumpAnalysis(AnalysisBase):
     # -- frames -------------------------------------------------------------------
     def frame_at(self, index: int) -> io.Frame:
         """Frame ``index`` of the dump (0-based), independent of :meth:`run`."""
-        ts = self._trajectory[index]
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message="Reader has no dt information")
+            ts = self._trajectory[index]
         return io.frame(self.universe, ts, self._head["lo"], self.meta.get("dt"), self._times)
 
     def liquid(self, frame: io.Frame) -> io.Frame:

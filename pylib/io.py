@@ -170,16 +170,16 @@ def write_meta(run_dir: str, meta: dict) -> str:
     return path
 
 
-def write_dump(path: str, frames_, lo, hi, boundary="pp ff pp",
+def write_dump(path: str, frame_dicts, lo, hi, boundary="pp ff pp",
                columns=("id", "type", "x", "y", "z", "vx", "vy", "vz") + DEFAULT_COLUMNS) -> str:
     """Write frames as a LAMMPS custom text dump, the format the decks write.
 
-    ``frames_`` is an iterable of dicts with ``step`` and one array per column
+    ``frame_dicts`` is an iterable of dicts with ``step`` and one array per column
     (``x``, ``y``, ``z`` ... may be given together as ``pos`` (n, 3) and ``vx`` ...
     as ``vel`` (n, 3)); ``id`` defaults to 1..n and ``type`` to 1.  Rows are
     written sorted by id, as ``dump_modify sort id`` does."""
     with open(path, "w") as fh:
-        for fr in frames_:
+        for fr in frame_dicts:
             cols = dict(fr)
             n = len(cols["pos"]) if "pos" in cols else len(cols["x"])
             for key, names in (("pos", ("x", "y", "z")), ("vel", ("vx", "vy", "vz"))):
@@ -206,8 +206,11 @@ def read_table(path: str, names) -> dict:
     """Numeric columns of a LAMMPS text output (``fix ave/time``, ``fix print``) by position.
 
     Lines starting with ``#`` are comments; ``names`` names the columns in order."""
-    rows = [line.split() for line in open(path) if line.strip() and not line.lstrip().startswith("#")]
-    data = np.array([[float(v) for v in r] for r in rows], dtype=float).reshape(-1, len(rows[0]) if rows else len(names))
+    with open(path) as fh:
+        rows = [line.split() for line in fh if line.strip() and not line.lstrip().startswith("#")]
+    if not rows:
+        raise ValueError(f"{path}: no data rows")
+    data = np.array([[float(v) for v in r[:len(names)]] for r in rows], dtype=float)
     if data.shape[1] < len(names):
         raise MissingColumnError(f"{path}: {data.shape[1]} columns, expected {len(names)}: {' '.join(names)}")
     return {name: data[:, k] for k, name in enumerate(names)}

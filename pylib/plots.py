@@ -64,8 +64,13 @@ def quiver(ax, xy, v, every: int = 1, color="k"):
     """Velocity arrows (thesis Figs. 5.12, 6.8), every ``every``-th particle."""
     xy = np.asarray(xy)[::every]
     v = np.asarray(v)[::every]
-    ax.quiver(xy[:, 0] * MM, xy[:, 1] * MM, v[:, 0], v[:, 1], color=color, angles="xy",
-              scale_units="xy", scale=None, width=0.002)
+    vmax = float(np.abs(v[:, :2]).max()) if len(v) else 0.0
+    if vmax == 0.0:                                  # nothing moves: mark the particles
+        ax.plot(xy[:, 0] * MM, xy[:, 1] * MM, ".", color=color, ms=1)
+        ax.set_title("all velocities zero", fontsize=8)
+    else:
+        ax.quiver(xy[:, 0] * MM, xy[:, 1] * MM, v[:, 0], v[:, 1], color=color, angles="xy",
+                  width=0.002)
     ax.set_aspect("equal")
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")

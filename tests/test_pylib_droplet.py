@@ -59,6 +59,9 @@ def test_gamma_from_young_laplace_roundness_and_profile(tmp_path):
     # a named total-pressure column is used when asked
     b = droplet.DropletProfile(a.dump_path, pressure_column="v_Ptot").run()
     assert b.results.summary["gamma"] == pytest.approx(2 * gamma, rel=0.02)
+    # a Universe built by io.universe works the same as the dump path
+    c = droplet.DropletProfile(io.universe(a.dump_path)).run(start=2)
+    assert len(c.results.gamma) == 3 and c.results.gamma[-1] == pytest.approx(res.gamma[-1], rel=1e-9)
     files = a.save(str(tmp_path / "out"))
     assert all(os.path.getsize(f) > 0 for f in files.values())
     assert "gamma" in a.summary_line()

@@ -20,7 +20,7 @@ def meta():
 
 def cap(theta_deg, area=1.0e-6, jitter=0.1, seed=0):
     """Lattice particles filling a circular cap of contact angle theta on y = PLATE_TOP,
-    centres up to L0/2 inside the surface, plus 4 plate rows below, 2.0 mm wide or wider."""
+    centres inside the surface (area per particle L0^2, so the surface is ~L0/2 beyond the outer centres), plus 4 plate rows below, 2.0 mm wide or wider."""
     th = math.radians(theta_deg)
     R = math.sqrt(area / (th - math.sin(th) * math.cos(th)))
     yc = PLATE_TOP - R * math.cos(th)
@@ -29,7 +29,7 @@ def cap(theta_deg, area=1.0e-6, jitter=0.1, seed=0):
     ys = PLATE_TOP + (np.arange(int((yc + R - PLATE_TOP) / L0) + 2) + 0.5) * L0
     X, Y = np.meshgrid(xs, ys)
     X, Y = X.ravel(), Y.ravel()
-    inside = np.hypot(X, Y - yc) <= R - 0.5 * L0
+    inside = np.hypot(X, Y - yc) <= R
     rng = np.random.default_rng(seed)
     liq = np.column_stack([X[inside], Y[inside]]) + rng.normal(0, jitter * L0, (inside.sum(), 2))
     px = np.arange(-int(max(half, 1e-3) / L0) - 8, int(max(half, 1e-3) / L0) + 9) * L0
