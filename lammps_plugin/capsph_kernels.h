@@ -18,7 +18,7 @@ enum Kind { GAUSSIAN = 0, WENDLAND2 = 1, CUBIC = 2 };
 
 /* Gaussian, Eq. 3.7 corrected: W = exp(-q^2) / (pi h^2) in 2D, / (pi^1.5 h^3) in 3D.
    The thesis prints 1/(h sqrt(pi)), the 1D factor (MODEL.md). Truncated at 3h by
-   default; the truncation changes the normalisation by exp(-9) = 1.2e-4. */
+   default; the truncation at 3h loses 1.2e-4 of the normalisation in 2D, 4.4e-4 in 3D. */
 struct Gaussian {
   static double sigma(int dim) { return dim == 3 ? 1.0 / (M_PI * std::sqrt(M_PI)) : 1.0 / M_PI; }
   static double default_support() { return 3.0; }

@@ -2,6 +2,7 @@
 
    fix ID group sph/guard <N> [dtlimit <compute-ID>] [adapt yes|no] [safety s]
                               [fatal F] [dtmin t] [dtmax t] [rho lo hi] [rho0 value]
+   (rho0, when given, overrides the per-type rho0 of pair_style sph/tait)
 
    Every N steps, over the group (the liquid):
    - a non-finite position, velocity, force or density stops the run, naming the
@@ -135,22 +136,27 @@ void FixCapsphGuard::check(bool at_setup)
   int kind = 0;
   tagint badtag = 0;
   int badi = -1;
-  for (int i = 0; i < nlocal && !kind; i++) {
+  for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    if (kind && tag[i] > tag[badi]) continue;    // keep the smallest ID of this rank
+    int k = 0;
     bool finite = std::isfinite(rho[i]);
     for (int d = 0; d < 3; d++) finite = finite && std::isfinite(x[i][d]) && std::isfinite(v[i][d]);
     if (!finite) {
-      kind = 1;
+      k = 1;
     } else {
-      const double r0 = rho0 ? rho0[type[i]] : rho0_user;
-      if (r0 > 0.0 && (rho[i] < rho_lo * r0 || rho[i] > rho_hi * r0)) kind = 2;
-      for (int d = 0; d < domain->dimension && !kind; d++) {
+      const double r0 = rho0_user > 0.0 ? rho0_user : rho0[type[i]];
+      if (r0 > 0.0 && (rho[i] < rho_lo * r0 || rho[i] > rho_hi * r0)) k = 2;
+      for (int d = 0; d < domain->dimension && !k; d++) {
         if (domain->periodicity[d]) continue;
         const double xn = x[i][d] + 2.0 * dt * v[i][d];
-        if (xn < domain->boxlo[d] || xn > domain->boxhi[d]) kind = 3;
+        if (xn < domain->boxlo[d] || xn > domain->boxhi[d]) k = 3;
       }
     }
-    if (kind) badi = i;
+    if (k) {
+      kind = k;
+      badi = i;
+    }
   }
   for (int i = 0; i < nlocal && !kind; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -182,7 +188,7 @@ void FixCapsphGuard::check(bool at_setup)
     else if (k == 4) report(k, info, "has a non-finite force (the run went unstable)");
     else if (k == 2)
       report(k, info, fmt::format("has density outside the limit [{}, {}] rho0 (a density jump: "
-                                  "the run went unstable, or dt or c is too small for the forces)",
+                                  "the run went unstable: dt too large or c too small for the forces)",
                                   rho_lo, rho_hi).c_str());
     else report(k, info, "is about to leave the box through a non-periodic face (a particle escaping: "
                     "check the wall force and the time step)");

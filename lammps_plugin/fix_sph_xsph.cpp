@@ -15,7 +15,7 @@
    Density: LAMMPS's fix sph computes the forces at x(t+dt) with rho(t+dt/2), half a
    step behind; for sound waves that lag is a negative damping of rate ~ omega^2 dt/4,
    and without enough artificial viscosity a liquid at rest blows up from round-off
-   (tests/test_tait.py::test_acoustic_stability shows it).  Here, like vest, the
+   (tests/test_tait.py::test_acoustic_stability_without_viscosity shows it).  Here, like vest, the
    density seen by the force computation is extrapolated to the time of x:
        rho_half = rho(t) + dt/2 drho(t),  rho = rho(t) + dt drho(t)   (initial_integrate)
        rho(t+dt) = rho_half + dt/2 drho(t+dt)                         (final_integrate)
@@ -40,7 +40,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixCapsphXSPH::FixCapsphXSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), psi(0.0), dtv(0.0), dtf(0.0), solid_group(-1), solid_groupbit(0),
+    Fix(lmp, narg, arg), psi(0.0), dtv(0.0), dtf(0.0), dtr(0.0), solid_group(-1), solid_groupbit(0),
     xsph_ptr(nullptr), rho_half(nullptr)
 {
   if (!atom->rho_flag || !atom->vest_flag || !atom->drho)
@@ -62,8 +62,6 @@ FixCapsphXSPH::FixCapsphXSPH(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "fix sph/xsph: unknown keyword '{}'", arg[iarg]);
     }
   }
-  if (solid_groupbit & groupbit)
-    error->all(FLERR, "fix sph/xsph: the solid group must not overlap the integrated group");
   time_integrate = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -81,7 +79,7 @@ int FixCapsphXSPH::setmask()
   mask |= INITIAL_INTEGRATE;
   mask |= POST_INTEGRATE;
   mask |= FINAL_INTEGRATE;
-  mask |= PRE_FORCE;
+  mask |= PRE_FORCE;    // for setup_pre_force(); pre_force() itself does nothing
   return mask;
 }
 
@@ -89,8 +87,17 @@ int FixCapsphXSPH::setmask()
 
 void FixCapsphXSPH::init()
 {
-  dtv = update->dt;
-  dtf = 0.5 * update->dt * force->ftm2v;
+  if (solid_groupbit) {
+    int overlap = 0, any;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & solid_groupbit)) overlap = 1;
+    MPI_Allreduce(&overlap, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any)
+      error->all(FLERR, "fix sph/xsph: atoms of the solid group {} are also in the integrated group {}; "
+                 "solids must not be integrated by the liquid fix", group->names[solid_group],
+                 group->names[igroup]);
+  }
+  reset_dt();
   xsph_ptr = nullptr;
   if (psi > 0.0) {
     int dim;
@@ -145,8 +152,8 @@ void FixCapsphXSPH::initial_integrate(int)
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / mass[type[i]];
     // continuity (Eq. 3.15): half step kept, full-step estimate for the forces
-    rho_half[i] = rho[i] + dtf * drho[i];
-    rho[i] += 2.0 * dtf * drho[i];
+    rho_half[i] = rho[i] + dtr * drho[i];
+    rho[i] += 2.0 * dtr * drho[i];
 
     // velocity extrapolated to t + dt, for the velocity-dependent pair terms
     vest[i][0] = v[i][0] + 2.0 * dtfm * f[i][0];
@@ -193,14 +200,15 @@ void FixCapsphXSPH::final_integrate()
     v[i][0] += dtfm * f[i][0];
     v[i][1] += dtfm * f[i][1];
     v[i][2] += dtfm * f[i][2];
-    rho[i] = rho_half[i] + dtf * drho[i];
+    rho[i] = rho_half[i] + dtr * drho[i];
   }
 }
 
 void FixCapsphXSPH::reset_dt()
 {
   dtv = update->dt;
-  dtf = 0.5 * update->dt * force->ftm2v;
+  dtf = 0.5 * update->dt * force->ftm2v;    // velocity half step (force units)
+  dtr = 0.5 * update->dt;                   // density half step
 }
 
 /* ---------------------------------------------------------------------- */

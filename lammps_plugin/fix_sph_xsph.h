@@ -26,7 +26,7 @@ class FixCapsphXSPH : public Fix {
 
  protected:
   double psi;             // XSPH coefficient, 0 <= psi <= 1
-  double dtv, dtf;
+  double dtv, dtf, dtr;
   int solid_group, solid_groupbit;    // prescribed solids: vest follows v
   double ***xsph_ptr;     // the pair style's per-atom XSPH sum (pointer to its array)
   double *rho_half;       // rho at t + dt/2 during a step (migrates with the atom)

@@ -6,8 +6,9 @@
    U(r) = alpha_ij [ C We(r/h1) - D We(r/h2) ]                      (Eq. 3.24)
    F_ij = -dU/dr r_ij/|r_ij|                                         (Eq. 3.25)
    We = the dimensionless cubic spline of Eq. 3.26, support 2 h1 resp. 2 h2.
-   Defaults C = 0, D = 6e-4, h1 = 0.5 h, h2 = 1.5 h: the recipe of MODEL.md under
-   which the liquid flows (docs/calibration.md justifies them). */
+   Defaults C = 0, D = 9e-4, h1 = 0.5 h, h2 = 1.5 h: the no-core recipe of MODEL.md
+   under which the liquid flows, with D calibrated so that alpha1 = 5.42e-4 J gives
+   gamma = 0.28 N/m at h = 3 L0 (docs/calibration.md). */
 
 #include "pair_sph_ipf.h"
 
@@ -37,12 +38,13 @@ PairCapsphIPF::PairCapsphIPF(LAMMPS *lmp) : Pair(lmp)
   writedata = 1;
   h = 0.0;
   C = 0.0;
-  D = 6.0e-4;
+  D = 9.0e-4;
   h1f = 0.5;
   h2f = 1.5;
   h1 = h2 = cut_global = 0.0;
   alpha = nullptr;
   active = nullptr;
+  warned = 0;
 }
 
 PairCapsphIPF::~PairCapsphIPF()
@@ -85,7 +87,7 @@ void PairCapsphIPF::settings(int narg, char **arg)
   if (narg < 1) error->all(FLERR, "Illegal pair_style sph/ipf command: expected <h> [C c] [D d] [h1 f] [h2 f]");
   h = CapsphUtil::positive(FLERR, cmd, "smoothing length h", arg[0], lmp, error);
   C = 0.0;
-  D = 6.0e-4;
+  D = 9.0e-4;
   h1f = 0.5;
   h2f = 1.5;
   int iarg = 1;
@@ -135,7 +137,8 @@ void PairCapsphIPF::coeff(int narg, char **arg)
 void PairCapsphIPF::init_style()
 {
   if (h <= 0.0) error->all(FLERR, "pair_style sph/ipf: h is not set");
-  if (comm->me == 0) {
+  if (comm->me == 0 && !warned) {
+    warned = 1;
     if (C == 0.0)
       error->warning(FLERR, "pair_style sph/ipf: C = 0 (no repulsive core) departs from the thesis; "
                      "the SPH pressure is the only short-range repulsion (MODEL.md)");

@@ -33,6 +33,7 @@ class PairCapsphIPF : public Pair {
   double cut_global;     // 2 max(h1 [if C != 0], h2)
   double **alpha;        // per type pair strength (J): alpha1 liquid-liquid, alpha2 liquid-solid
   int **active;          // 0 for 'pair_coeff I J none'
+  int warned;            // departure warnings printed once
 
   void allocate();
   void derive();

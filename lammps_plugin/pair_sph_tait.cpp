@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace CapsphKernel;
@@ -93,6 +94,13 @@ void PairCapsphTait::allocate()
 
 void PairCapsphTait::apply_solid_spec()
 {
+  if (!solid_types_restart.empty()) {
+    for (int i = 0; i <= atom->ntypes; i++) solid[i] = 0;
+    for (int t : solid_types_restart)
+      if (t <= atom->ntypes) solid[t] = 1;
+    solid_types_restart.clear();
+    return;
+  }
   if (solid_spec.empty()) return;
   for (int i = 0; i <= atom->ntypes; i++) solid[i] = 0;
   int lo, hi;
@@ -118,6 +126,9 @@ void PairCapsphTait::settings(int narg, char **arg)
   boundary = BOUNDARY_MIRROR;
 
   solid_spec.clear();
+  solid_types_restart.clear();
+  if (allocated)    // a re-issued pair_style replaces the solid types of the previous one
+    for (int i = 0; i <= atom->ntypes; i++) solid[i] = 0;
 
   int iarg = 2;
   while (iarg < narg) {
@@ -450,6 +461,12 @@ void PairCapsphTait::write_restart_settings(FILE *fp)
   fwrite(&support, sizeof(double), 1, fp);
   fwrite(&floor_flag, sizeof(int), 1, fp);
   fwrite(&boundary, sizeof(int), 1, fp);
+  // the solid types are a setting: pair_style hybrid stores only its sub-styles' settings
+  fwrite(&atom->ntypes, sizeof(int), 1, fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    const int flag = solid ? solid[i] : 0;
+    fwrite(&flag, sizeof(int), 1, fp);
+  }
 }
 
 void PairCapsphTait::read_restart_settings(FILE *fp)
@@ -460,13 +477,20 @@ void PairCapsphTait::read_restart_settings(FILE *fp)
   CapsphUtil::read_values(fp, &support, 1, me, world, error);
   CapsphUtil::read_values(fp, &floor_flag, 1, me, world, error);
   CapsphUtil::read_values(fp, &boundary, 1, me, world, error);
+  int n = 0;
+  CapsphUtil::read_values(fp, &n, 1, me, world, error);
+  solid_spec.clear();
+  std::vector<int> flags(n + 1, 0);
+  if (n > 0) CapsphUtil::read_values(fp, flags.data() + 1, n, me, world, error);
+  // keep them as a type list so that allocate() (called after this) re-applies them
+  for (int i = 1; i <= n; i++)
+    if (flags[i]) solid_types_restart.push_back(i);
 }
 
 void PairCapsphTait::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   const int n = atom->ntypes;
-  CapsphUtil::write_values(fp, solid + 1, n);
   CapsphUtil::write_values(fp, typeset + 1, n);
   CapsphUtil::write_values(fp, rho0 + 1, n);
   CapsphUtil::write_values(fp, soundspeed + 1, n);
@@ -487,7 +511,6 @@ void PairCapsphTait::read_restart(FILE *fp)
   allocate();
   const int n = atom->ntypes;
   const int me = comm->me;
-  CapsphUtil::read_values(fp, solid + 1, n, me, world, error);
   CapsphUtil::read_values(fp, typeset + 1, n, me, world, error);
   CapsphUtil::read_values(fp, rho0 + 1, n, me, world, error);
   CapsphUtil::read_values(fp, soundspeed + 1, n, me, world, error);

@@ -9,6 +9,7 @@
 #include "pair.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -51,7 +52,8 @@ class PairCapsphTait : public Pair {
   double *pfac;      // per atom (local + ghost): P_i / rho_i^2
   int nmax;
 
-  std::string solid_spec;    // type range given by the 'solid' keyword
+  std::string solid_spec;                // type range given by the 'solid' keyword
+  std::vector<int> solid_types_restart;  // solid types read from a restart file
 
   void allocate();
   void apply_solid_spec();

@@ -1,7 +1,10 @@
 /* capsph: pair_style sph/wall, see pair_sph_wall.h and docs/pair_sph_wall.md
 
-   pair_style sph/wall
-   pair_coeff I J <K> <beta_w> <h_w>    |    pair_coeff I J none
+   pair_style sph/wall [K <K>] [beta <beta_w>] [hw <h_w>]
+   pair_coeff I J [<K> <beta_w> <h_w>]    |    pair_coeff I J none
+   Defaults: K = 88.2 m^2/s^2 (0.05 c^2 at c = 42 m/s), beta_w = 1; h_w has no
+   default (a length: the decks use 0.5 L0); pair_coeff I J alone takes the values
+   of the pair_style line.
 
    F_ij / m_i = (K / beta_w) (r_ij / r^2) Wt(r / h_w) 2 m_j / (m_i + m_j)
    Wt(q) = (1 + 2.5 q + 2 q^2)(2 - q)^5 for q < 2, else 0          (MODEL.md)
@@ -35,6 +38,9 @@ PairCapsphWall::PairCapsphWall(LAMMPS *lmp) : Pair(lmp)
   writedata = 1;
   K = betaw = hw = mu = nullptr;
   active = nullptr;
+  K_default = 88.2;
+  beta_default = 1.0;
+  hw_default = 0.0;
 }
 
 PairCapsphWall::~PairCapsphWall()
@@ -70,21 +76,36 @@ void PairCapsphWall::allocate()
 
 void PairCapsphWall::settings(int narg, char **arg)
 {
-  if (narg != 0) error->all(FLERR, "Illegal pair_style sph/wall command: it takes no arguments, got '{}'", arg[0]);
+  const std::string ps = "pair_style sph/wall";
+  K_default = 88.2;
+  beta_default = 1.0;
+  hw_default = 0.0;
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (iarg + 2 > narg) error->all(FLERR, "pair_style sph/wall: keyword '{}' needs a value", arg[iarg]);
+    if (strcmp(arg[iarg], "K") == 0) K_default = CapsphUtil::positive(FLERR, ps, "K", arg[iarg + 1], lmp, error);
+    else if (strcmp(arg[iarg], "beta") == 0)
+      beta_default = CapsphUtil::positive(FLERR, ps, "beta_w", arg[iarg + 1], lmp, error);
+    else if (strcmp(arg[iarg], "hw") == 0)
+      hw_default = CapsphUtil::positive(FLERR, ps, "h_w", arg[iarg + 1], lmp, error);
+    else error->all(FLERR, "pair_style sph/wall: unknown keyword '{}'", arg[iarg]);
+  }
 }
 
 void PairCapsphWall::coeff(int narg, char **arg)
 {
-  if (narg != 5 && !(narg == 3 && strcmp(arg[2], "none") == 0))
-    error->all(FLERR, "Incorrect args for pair_coeff (sph/wall): expected I J K beta_w h_w, or I J none");
+  if (narg != 5 && narg != 2 && !(narg == 3 && strcmp(arg[2], "none") == 0))
+    error->all(FLERR, "Incorrect args for pair_coeff (sph/wall): expected I J [K beta_w h_w], or I J none");
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
   const std::string pc = "pair_coeff (sph/wall)";
-  double k_one = 0.0, b_one = 1.0, h_one = 0.0;
-  const int on = (narg == 5);
-  if (on) {
+  double k_one = K_default, b_one = beta_default, h_one = hw_default;
+  const int on = (narg == 5 || narg == 2);
+  if (narg == 2 && hw_default <= 0.0)
+    error->all(FLERR, "pair_coeff (sph/wall) {} {}: no h_w; give pair_coeff I J K beta_w h_w, or "
+               "pair_style sph/wall hw <h_w>", arg[0], arg[1]);
+  if (narg == 5) {
     k_one = CapsphUtil::nonneg(FLERR, pc, "K", arg[2], lmp, error);
     b_one = CapsphUtil::positive(FLERR, pc, "beta_w", arg[3], lmp, error);
     h_one = CapsphUtil::positive(FLERR, pc, "h_w", arg[4], lmp, error);

@@ -26,6 +26,7 @@ class PairCapsphWall : public Pair {
   double **K, **betaw, **hw;    // per type pair: K (m^2/s^2), beta_w, h_w (m)
   double **mu;                  // 2 m_i m_j / (m_i + m_j)
   int **active;
+  double K_default, beta_default, hw_default;    // from the pair_style line
 
   void allocate();
   inline double energy_force(int, int, double, double &) const;
