@@ -36,6 +36,7 @@ PairCapsphTait::PairCapsphTait(LAMMPS *lmp) : Pair(lmp)
   h = 0.0;
   support = 2.0;
   floor_flag = 0;
+  wall_floor = 1;
   boundary = BOUNDARY_MIRROR;
   solid = typeset = nullptr;
   rho0 = soundspeed = B = nullptr;
@@ -110,7 +111,7 @@ void PairCapsphTait::apply_solid_spec()
 
 /* ----------------------------------------------------------------------
    pair_style sph/tait <kernel> <h> [floor yes|no] [support s] [solid types]
-                                    [boundary mirror|fixed]
+                                    [boundary mirror|fixed] [wallfloor yes|no]
 ------------------------------------------------------------------------- */
 
 void PairCapsphTait::settings(int narg, char **arg)
@@ -148,6 +149,8 @@ void PairCapsphTait::settings(int narg, char **arg)
                    100.0 * exp(-support * support));
     } else if (strcmp(arg[iarg], "solid") == 0) {
       solid_spec = arg[iarg + 1];    // resolved once the number of types is known
+    } else if (strcmp(arg[iarg], "wallfloor") == 0) {
+      wall_floor = CapsphUtil::parse_bool(FLERR, cmd, "wallfloor", arg[iarg + 1], error);
     } else if (strcmp(arg[iarg], "boundary") == 0) {
       if (strcmp(arg[iarg + 1], "mirror") == 0) boundary = BOUNDARY_MIRROR;
       else if (strcmp(arg[iarg + 1], "fixed") == 0) boundary = BOUNDARY_FIXED;
@@ -353,11 +356,19 @@ template <class K> void PairCapsphTait::eval()
       const int jsolid = solid[jtype];
 
       // pressure terms; a solid neighbour carries the liquid's pressure (mirror)
-      // or the pressure of its own, fixed, density
+      // or the pressure of its own, fixed, density.  Across the interface the pressure
+      // is floored at 0 (Hughes & Graham 2010, the origin of Eq. 6.1): a wall pushes
+      // liquid away but never pulls it in by a negative pressure
       double pi_ = pfac[i], pj_ = pfac[j];
-      if (mirror) {
-        if (jsolid && !isolid) pj_ = pi_;
-        else if (isolid && !jsolid) pi_ = pj_;
+      if (isolid != jsolid) {
+        if (mirror) {
+          if (jsolid) pj_ = pi_;
+          else pi_ = pj_;
+        }
+        if (wall_floor) {
+          pi_ = MAX(pi_, 0.0);
+          pj_ = MAX(pj_, 0.0);
+        }
       }
 
       const double dvx = vxi - v[j][0];
@@ -461,6 +472,7 @@ void PairCapsphTait::write_restart_settings(FILE *fp)
   fwrite(&support, sizeof(double), 1, fp);
   fwrite(&floor_flag, sizeof(int), 1, fp);
   fwrite(&boundary, sizeof(int), 1, fp);
+  fwrite(&wall_floor, sizeof(int), 1, fp);
   // the solid types are a setting: pair_style hybrid stores only its sub-styles' settings
   fwrite(&atom->ntypes, sizeof(int), 1, fp);
   for (int i = 1; i <= atom->ntypes; i++) {
@@ -477,6 +489,7 @@ void PairCapsphTait::read_restart_settings(FILE *fp)
   CapsphUtil::read_values(fp, &support, 1, me, world, error);
   CapsphUtil::read_values(fp, &floor_flag, 1, me, world, error);
   CapsphUtil::read_values(fp, &boundary, 1, me, world, error);
+  CapsphUtil::read_values(fp, &wall_floor, 1, me, world, error);
   int n = 0;
   CapsphUtil::read_values(fp, &n, 1, me, world, error);
   solid_spec.clear();

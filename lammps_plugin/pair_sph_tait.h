@@ -41,6 +41,7 @@ class PairCapsphTait : public Pair {
   double support;       // kernel support in units of h
   int floor_flag;       // Eq. 6.1: rho* = max(rho, rho0) in the EOS
   int boundary;         // pressure of solid neighbours: mirror (P_j = P_i) or fixed (own rho)
+  int wall_floor;       // liquid-solid pairs: pressure floored at 0 (walls never pull)
   int *solid;           // per type: 1 if solid (wall / substrate)
   int *typeset;         // per type: 1 once rho0 and c are given
   double *rho0, *soundspeed, *B;    // per type, B = c^2 rho0 / 7 (Eq. 3.16)

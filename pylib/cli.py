@@ -31,6 +31,11 @@ def _channel(args):
     return ChannelProfile(args.dump, t_start=args.t_start, nbins=args.nbins)
 
 
+def _slab(args):
+    from .slab import SlabTension
+    return SlabTension(args.run_dir)
+
+
 def _sessile(args):
     from .contact_angle import SessileContactAngle
     return SessileContactAngle(args.dump, t_start=args.t_start, angular_bins=args.angular_bins)
@@ -58,6 +63,7 @@ SCENES = {
     "poiseuille": (_poiseuille, "body-force Poiseuille flow: viscosity (Eq. 4.2 and curvature)"),
     "channel": (_channel, "gravity flow between plates: profile vs no-slip parabola, slip length"),
     "sessile": (_sessile, "sessile drop: static contact angle (circle fit)"),
+    "slab": (_slab, "periodic slab: surface tension from the pressure-tensor anisotropy"),
     "tube": (_tube, "capillary tube: dynamic contact angles, v_t, Ca, power-law histogram"),
     "bridge": (_bridge, "liquid bridge: pieces, rupture, neck, transfer ratio, force"),
 }
@@ -121,7 +127,8 @@ def _add_sweep_parser(sub) -> None:
 
 def _run_analysis(args):
     """Build, run and save the measurement of parsed scene ``args``: (analysis, files)."""
-    args.dump = args.dump or _dump_of(args.run_dir, args.scene)
+    if args.scene != "slab":    # the slab analysis reads its time series, not a dump
+        args.dump = args.dump or _dump_of(args.run_dir, args.scene)
     analysis = SCENES[args.scene][0](args)
     analysis.run(args.start, args.stop, args.step, verbose=not args.quiet)
     return analysis, analysis.save(args.out)

@@ -3,11 +3,13 @@
 Per frame :class:`SessileContactAngle`
 
 1. takes the liquid (its largest connected piece, so a splashed particle cannot bias it);
-2. finds its free-surface particles (neighbour-count deficiency, plate particles counted
-   as neighbours), keeps the outermost one per angular bin around the drop's centroid, and
-   leaves out the ``skip_layers`` liquid layers next to the plate (y < plate_top +
+2. leaves out the ``skip_layers`` liquid layers next to the plate (y < plate_top +
    skip_layers L0), as the thesis does for the tube (Sec. 5.1, "the first three layers ...
-   are neglected"; Sec. 2.2.3);
+   are neglected"; Sec. 2.2.3), takes the outermost of the remaining liquid particles per
+   angular bin around the drop's centroid, and keeps those that are free-surface
+   particles (neighbour-count deficiency, plate particles counted as neighbours) -- so a
+   depleted band inside the drop (the model adsorbs a dense first layer on a wetting
+   plate) is never mistaken for its surface;
 3. fits a circle to them; the free surface lies half a spacing beyond the outermost
    particle centres, so the fitted radius is increased by ``radius_offset`` (default
    L0 / 2, the same convention as the plate surface = top solid row + L0 / 2);
@@ -42,18 +44,42 @@ def drop_surface(liquid_xy, L0: float, plate_top: float, skip_layers: float = 3,
     """Indices of the free-surface particles of a drop used for its circle fit."""
     xy = np.asarray(liquid_xy)[:, :2]
     surf = geometry.free_surface_mask(xy, L0, others=solid_xy)
-    above = xy[:, 1] > plate_top + skip_layers * L0
-    cand = np.flatnonzero(surf & above)
+    above = np.flatnonzero(xy[:, 1] > plate_top + skip_layers * L0)
+    if len(above) < 6:
+        raise io.EmptySelectionError(f"{len(above)} liquid particles above {skip_layers} layers "
+                                     "from the plate; a circle fit needs 6")
+    centre = xy[above].mean(axis=0)
+    outer = above[geometry.outermost_per_angle(xy[above], centre, angular_bins)]
+    cand = outer[surf[outer]]
     if len(cand) < 6:
         raise io.EmptySelectionError(f"{len(cand)} free-surface particles above "
                                      f"{skip_layers} layers from the plate; a circle fit needs 6")
-    centre = xy[xy[:, 1] > plate_top + skip_layers * L0].mean(axis=0)
-    return cand[geometry.outermost_per_angle(xy[cand], centre, angular_bins)]
+    return cand
 
 
-def sessile_angles(points, plate_top: float, radius_offset: float) -> dict:
-    """Circle fits of drop-surface ``points`` and their angles with the plate y = plate_top."""
+def trim_inner(points, tol: float, rounds: int = 3) -> np.ndarray:
+    """Points of a circular surface without those lying more than ``tol`` inside the
+    fitted circle (particles of a depleted band inside the drop that the surface
+    detection caught), refitting after each round."""
     p = np.asarray(points)[:, :2]
+    for _ in range(rounds):
+        if len(p) < 8:
+            break
+        fit = geometry.fit_circle(p)
+        d = np.hypot(p[:, 0] - fit.xc, p[:, 1] - fit.yc)
+        keep = d > fit.R - tol
+        if keep.all():
+            break
+        p = p[keep]
+    return p
+
+
+def sessile_angles(points, plate_top: float, radius_offset: float, trim: float = None) -> dict:
+    """Circle fits of drop-surface ``points`` and their angles with the plate y = plate_top.
+    ``trim`` (a length, e.g. 2 L0): leave out points that far inside the fitted circle."""
+    p = np.asarray(points)[:, :2]
+    if trim:
+        p = trim_inner(p, trim)
     fit = geometry.fit_circle(p)
     fit = dataclasses.replace(fit, R=fit.R + radius_offset)
     out = {"theta": geometry.plate_angle(fit.yc, fit.R, plate_top),
@@ -111,7 +137,7 @@ class SessileContactAngle(DumpAnalysis):
         drop = liq.select(geometry.largest_cluster(liq.x, self.link * self.L0))
         solid = frame.of_types(self.solid_types).x[:, :2] if self.solid_types else None
         idx = drop_surface(drop.x, self.L0, self.plate_top, self.skip_layers, solid, self.angular_bins)
-        a = sessile_angles(drop.x[idx], self.plate_top, self.radius_offset)
+        a = sessile_angles(drop.x[idx], self.plate_top, self.radius_offset, trim=2.0 * self.L0)
         a.update(time=frame.time, step=frame.step)
         for k in self._keys:
             self._rows[k].append(a[k])

@@ -63,7 +63,8 @@ def pairs(x, box):
     return i, j, d
 
 
-def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim=2, boundary="mirror"):
+def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim=2, boundary="mirror",
+         wall_floor=True):
     """sph/tait: forces, drho and virial.  coeff[(ti,tj)] = (rho0, c, alpha, beta) or None."""
     n = len(x)
     f = np.zeros((n, 3))
@@ -100,11 +101,14 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
         fw = sig * df / h / r[p]                  # (dW/dr)/r
         pa, pb = pfac(a), pfac(b)
         sa, sb = types[a] in solid, types[b] in solid
-        if boundary == "mirror":
-            if sb and not sa:
-                pb = pa
-            elif sa and not sb:
-                pa = pb
+        if sa != sb:
+            if boundary == "mirror":
+                if sb:
+                    pb = pa
+                else:
+                    pa = pb
+            if wall_floor:          # walls push, never pull (Hughes & Graham 2010)
+                pa, pb = max(pa, 0.0), max(pb, 0.0)
         dv = v[a] - v[b]
         vdotr = dv @ d[p]
         pi = 0.0

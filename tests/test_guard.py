@@ -12,7 +12,7 @@ PATCH = "tests/decks/patch.lmp"
 def with_extra(tmp_path, text, **variables):
     extra = tmp_path / "extra.lmp"
     extra.write_text(text)
-    v = {"extra": extra, "out": tmp_path, "steps": 40}
+    v = {"extra": extra, "out": tmp_path, "steps": 40, "c": 35.0, "floor": "no"}
     v.update(variables)
     return run_lmp(PATCH, v)
 
