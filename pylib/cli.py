@@ -112,6 +112,12 @@ def parser() -> argparse.ArgumentParser:
             s.add_argument("--attach-dist", type=float, default=2.0, help="attachment distance, L0")
             s.add_argument("--min-satellite", type=int, default=3, help="smallest satellite, particles")
     _add_sweep_parser(sub)
+    t = sub.add_parser("tube-table", help="angle-vs-Ca table and plot of a set of tube runs",
+                       description="angle-vs-Ca table and plot of the tube runs under ROOT "
+                                   "(the layout of inputs/tube.in and the tube sweeps)")
+    t.add_argument("root", metavar="ROOT", help="folder with equil.dump and the run folders")
+    t.add_argument("--t-start", type=float, help="average after this time (s); default half the run")
+    t.add_argument("--out", help="output folder (default ROOT)")
     return p
 
 
@@ -147,6 +153,16 @@ def main(argv=None) -> int:
     args = parser().parse_args(argv)
     if args.scene == "sweep":
         return _sweep_main(args)
+    if args.scene == "tube-table":
+        from . import tube_table
+        try:
+            files = tube_table.tube_table(args.root, args.t_start, args.out)
+        except (io.NotConvergedError, FileNotFoundError) as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        print(tube_table.summary_line(files))
+        print(f"wrote {', '.join(sorted(files.values()))}")
+        return 0
     try:
         analysis, files = _run_analysis(args)
     except (io.MissingColumnError, io.EmptySelectionError, io.NotConvergedError,
