@@ -6,7 +6,7 @@
    U(r) = alpha_ij [ C We(r/h1) - D We(r/h2) ]                      (Eq. 3.24)
    F_ij = -dU/dr r_ij/|r_ij|                                         (Eq. 3.25)
    We = the dimensionless cubic spline of Eq. 3.26, support 2 h1 resp. 2 h2.
-   Defaults C = 0, D = 9e-4, h1 = 0.5 h, h2 = 1.5 h: the no-core recipe of MODEL.md
+   Defaults C = 0, D = 9.6e-4, h1 = 0.5 h, h2 = 1.5 h: the no-core recipe of MODEL.md
    under which the liquid flows, with D calibrated so that alpha1 = 5.42e-4 J gives
    gamma = 0.28 N/m at h = 3 L0 (docs/calibration.md). */
 
@@ -38,7 +38,7 @@ PairCapsphIPF::PairCapsphIPF(LAMMPS *lmp) : Pair(lmp)
   writedata = 1;
   h = 0.0;
   C = 0.0;
-  D = 9.0e-4;
+  D = 9.6e-4;
   h1f = 0.5;
   h2f = 1.5;
   h1 = h2 = cut_global = 0.0;
@@ -87,7 +87,7 @@ void PairCapsphIPF::settings(int narg, char **arg)
   if (narg < 1) error->all(FLERR, "Illegal pair_style sph/ipf command: expected <h> [C c] [D d] [h1 f] [h2 f]");
   h = CapsphUtil::positive(FLERR, cmd, "smoothing length h", arg[0], lmp, error);
   C = 0.0;
-  D = 9.0e-4;
+  D = 9.6e-4;
   h1f = 0.5;
   h2f = 1.5;
   int iarg = 1;

@@ -44,13 +44,14 @@ class SlabTension:
             raise io.NotConvergedError(f"{self.path}: {len(data)} samples; run longer")
         step, gamma, rho = data[:, 0], data[:, 1], data[:, 2]
         keep = step >= step[0] + self.fraction * (step[-1] - step[0])
-        self.results = {"step": step, "gamma_series": gamma, "rho_series": rho,
-                        "summary": {"gamma": float(gamma[keep].mean()),
+        from MDAnalysis.analysis.results import Results
+        self.results = Results(step=step, gamma_series=gamma, rho_series=rho,
+                               summary={"gamma": float(gamma[keep].mean()),
                                     "gamma_err": block_error(gamma[keep]),
                                     "rho_bulk": float(rho[keep].mean()),
                                     "rho_bulk_err": block_error(rho[keep]),
                                     "alpha1": self.meta.get("alpha1"), "L0": self.meta.get("L0"),
-                                    "n_samples": int(keep.sum())}}
+                                    "n_samples": int(keep.sum())})
         return self
 
     def save(self, outdir=None):
