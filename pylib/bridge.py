@@ -150,6 +150,15 @@ _KEYS = ("time", "step", "connected", "n_pieces", "n_bridge", "n_top", "n_bottom
          "F_model_bottom", "F_eq210_top", "F_eq210_bottom")
 
 
+def frame_mode(r, i: int) -> str:
+    """The rupture mode of frame ``i`` (thesis Fig. 6.6): 'not ruptured' while one piece
+    joins both substrates, else 'droplet in the middle' if a free satellite exists, else
+    'ruptured'."""
+    if r.connected[i]:
+        return "not ruptured"
+    return "droplet in the middle" if r.n_satellites[i] > 0 else "ruptured"
+
+
 class BridgeRupture(DumpAnalysis):
     """Pieces, rupture, neck, transfer ratio and capillary force of a stretched bridge.
 
@@ -166,7 +175,8 @@ class BridgeRupture(DumpAnalysis):
     surfaces), ``a_top``, ``a_bottom`` (contact half-widths), ``R_m``, ``theta_top``,
     ``theta_bottom``, ``F_model_top``, ``F_model_bottom``, ``F_eq210_top``, ``F_eq210_bottom``
     (N/m); ``forces`` (forces.txt columns, or None); ``summary``: ``rupture_time``,
-    ``rupture_step``, ``mode``, ``omega``, ``omega_bottom``, ``omega_satellite``,
+    ``rupture_step``, ``rupture_gap``, ``mode`` (at the last frame), ``mode_at_gapmode`` (at
+    the first frame whose gap reaches meta.json's ``gapmode``), ``omega``, ``omega_bottom``, ``omega_satellite``,
     ``omega_stray``, ``satellite_sizes``, ``n_liquid``."""
     columns = ("c_rho", "v_P")
     needs_velocity = True
@@ -239,17 +249,22 @@ class BridgeRupture(DumpAnalysis):
             r[k] = np.asarray(v) if k == "satellite_sizes" else np.asarray(v, dtype=float)
         r.connected = r.connected.astype(bool)
         r.forces = read_forces(self.forces_path)
-        broken = np.flatnonzero(~r.connected)
+        # rupture: the first frame after the last connected one (a piece that re-forms a
+        # bridge, or a frame misclassified in a foaming liquid, does not count as rupture)
+        conn = np.flatnonzero(r.connected)
+        first_broken = conn[-1] + 1 if len(conn) else 0
+        broken = np.arange(first_broken, len(r.connected))
         n_liq = r.n_bridge[-1] + r.n_top[-1] + r.n_bottom[-1] + r.n_free[-1]
         s = {"U": self.meta.get("U"), "substrate_mode": self.meta.get("mode"), "n_liquid": int(n_liq),
              "rupture_time": float(r.time[broken[0]]) if len(broken) else None,
              "rupture_step": int(r.step[broken[0]]) if len(broken) else None}
-        if r.connected[-1]:
-            s["mode"] = "not ruptured"
-        elif r.n_satellites[-1] > 0:
-            s["mode"] = "droplet in the middle"
-        else:
-            s["mode"] = "ruptured"
+        s["mode"] = frame_mode(r, -1)
+        s["rupture_gap"] = float(r.gap[broken[0]]) if len(broken) else None
+        # the thesis's rupture-mode map (Fig. 6.6) compares the bridges at one gap (3 mm)
+        gapmode = self.meta.get("gapmode")
+        s["gapmode"] = gapmode
+        at = np.flatnonzero(r.gap >= gapmode - 0.25 * self.L0) if gapmode else np.array([], int)
+        s["mode_at_gapmode"] = frame_mode(r, int(at[0])) if len(at) else None
         ruptured = not r.connected[-1]
         for name, key in (("omega", "n_top"), ("omega_bottom", "n_bottom"),
                           ("omega_satellite", "n_free")):

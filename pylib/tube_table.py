@@ -86,11 +86,90 @@ def tube_table(root: str, t_start: float = None, out: str = None) -> dict:
     out = out or root
     os.makedirs(out, exist_ok=True)
     cols = {k: [r[k] for r in rows] for k in rows[0]}
+    fits = group_fits(rows, st["theta_s"])
     files = {"csv": write_csv(os.path.join(out, "tube_table.csv"), cols),
-             "json": write_json(os.path.join(out, "tube_table.json"), {"static": st, "runs": rows})}
+             "json": write_json(os.path.join(out, "tube_table.json"),
+                                {"static": st, "runs": rows, "fits": fits})}
     files["plot"] = plot_angles_vs_ca(os.path.join(out, "tube_angles_vs_ca.png"), rows, st)
+    files["fit_plot"] = plot_fits(os.path.join(out, "tube_cosdiff_vs_ca.png"), rows, fits)
+    files.update(pooled_histograms(out, runs, rows, st["theta_s"]))
     files["time_plot"] = plot_angles_vs_time(os.path.join(out, "tube_angles_vs_time.png"), runs)
     return files
+
+
+def group_fits(rows, theta_s: float) -> list:
+    """Eq. 2.9 and Seebergh-Berg power laws, ``|cos th_d - cos th_s| (/(1 + cos th_s)) = A Ca^B``,
+    over the run means of each (direction, eta*) group with at least 3 runs."""
+    from .fit import fit_dynamic_angle
+    out = []
+    for key in sorted({(r["direction"], r["etastar"]) for r in rows}):
+        g = [r for r in rows if (r["direction"], r["etastar"]) == key]
+        if len(g) < 3:
+            continue
+        ca, th = [r["Ca"] for r in g], [r["theta_d"] for r in g]
+        item = {"direction": key[0], "etastar": key[1], "n_runs": len(g)}
+        for form in ("eq2.9", "seebergh_berg"):
+            try:
+                item[form] = fit_dynamic_angle(ca, th, theta_s, form).as_dict()
+            except (ValueError, np.linalg.LinAlgError) as err:
+                item[form] = {"error": str(err)}
+        out.append(item)
+    return out
+
+
+def pooled_histograms(out: str, runs, rows, theta_s: float) -> dict:
+    """Thesis Figs. 5.4, 5.7: the smoothed density histogram of every frame's (Ca, |cos th_d -
+    cos th_s|) after t_start, pooled over the runs of each (direction, eta*) group with at
+    least 2 runs, with the Eq. 2.9 fit to the frames; tube_histogram_<direction>_eta<eta*>.png."""
+    from .tube import plot_dynamic_angle_histogram
+    files = {}
+    by_run = {r["run"]: r for r in rows}
+    groups = {}
+    for d in runs:
+        r = by_run[os.path.basename(d)]
+        groups.setdefault((r["direction"], r["etastar"]), []).append((d, r["t_start"]))
+    for (direction, etastar), members in sorted(groups.items()):
+        if len(members) < 2:
+            continue
+        ca, th = [], []
+        for d, ts in members:
+            m = read_csv(os.path.join(d, "analysis", "tube_meniscus.csv"))
+            t = np.asarray(m["time"], float)
+            keep = t >= ts
+            ca.append(np.asarray(m["Ca"], float)[keep])
+            th.append(np.asarray(m["theta_mean"], float)[keep])
+        name = f"histogram_{direction}_eta{etastar:g}"
+        try:
+            files[name] = plot_dynamic_angle_histogram(
+                os.path.join(out, f"tube_{name}.png"), np.concatenate(ca), np.concatenate(th), theta_s,
+                title=f"{direction}, eta* = {etastar:g} Pa s, {len(members)} runs")
+        except (ValueError, np.linalg.LinAlgError):
+            pass                      # too few usable frames for a fit
+    return files
+
+
+def plot_fits(path: str, rows, fits) -> str:
+    """|cos th_d - cos th_s| against Ca per group, with the Eq. 2.9 fit (thesis Figs. 5.4, 5.7)."""
+    fig, ax = plots.figure(size=(5.5, 4.2))
+    colours = {}
+    for k, f in enumerate(fits):
+        colours[(f["direction"], f["etastar"])] = f"C{k}"
+    for r in rows:
+        c = colours.get((r["direction"], r["etastar"]), "0.6")
+        ax.plot(r["Ca"], max(r["cos_diff"], 1e-4), "o" if r["direction"] == "advancing" else "s", color=c)
+    for f in fits:
+        p = f["eq2.9"]
+        if "A" not in p:
+            continue
+        ca = np.logspace(np.log10(min(r["Ca"] for r in rows)), np.log10(max(r["Ca"] for r in rows)), 50)
+        ax.plot(ca, p["A"] * ca ** p["B"], "-", color=colours[(f["direction"], f["etastar"])],
+                label=f"{f['direction']}, eta* = {f['etastar']:g}: B = {p['B']:.2f} +- {p['sigma_B']:.2f}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("Ca = eta v_t / gamma")
+    ax.set_ylabel("|cos theta_d - cos theta_s|")
+    ax.legend(fontsize=7)
+    return plots.save(fig, path)
 
 
 def plot_angles_vs_ca(path: str, rows, static) -> str:

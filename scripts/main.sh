@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
-# capsph main job: set up if needed, then run the main scene and its analysis.
-# (Until the capillary tube lands, the main scene is the shear-wave deck.)
+# capsph main job: set up if needed, then the capillary tube (inputs/tube.in, thesis
+# Chapter 5) and its analysis.  Runs the main_tube sweep - one shared equilibration,
+# then advancing and receding at U = 20 mm/s with the interfacial viscous force
+# (eta* = 0.003 Pa s) and without, two cases at a time - analyses every case and writes
+# the angle-vs-Ca table and plot to runs/main/ (tube_table.csv, tube_angles_vs_ca.png).
+# ~13 min on 2 cores the first time; a second run skips the finished cases (seconds).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$ROOT/scripts/setup.sh"
 cd "$ROOT"
-mkdir -p runs/shear_wave
-lmp -in inputs/shear_wave.in -log runs/shear_wave/log.lammps
+PY="$ROOT/.venv/bin/python"
+"$PY" -m pylib sweep main_tube --jobs 2 --root runs/main
+"$PY" -m pylib tube-table runs/main
+echo "main job: table runs/main/tube_table.csv, plot runs/main/tube_angles_vs_ca.png"

@@ -1,7 +1,7 @@
 """The liquid bridge on a reduced deck (L0 = 5e-5 m, 2 ms equilibration, 10 ms stretch at
 0.15 m/s): the density floor makes it rupture (Sec. 6.1), liquid is conserved, symmetric
 wettability transfers half, the capillary force is attractive before rupture and ~0 after."""
-import json
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
@@ -15,12 +15,13 @@ REDUCED = {"L0": 5e-5, "tequil": 0.002, "U": 0.15, "mode": "top", "nframes": 40}
 @pytest.fixture(scope="module")
 def bridges(tmp_path_factory):
     out = tmp_path_factory.mktemp("bridge")
-    runs = {}
-    for floor in ("yes", "no"):
-        run_lmp("inputs/bridge.in", dict(REDUCED, floor=floor, out=out))
-        d = out / f"top_U0.15_floor{floor}"
-        runs[floor] = BridgeRupture(str(d / "bridge.dump")).run()
-    return runs
+
+    def stretch(floor):
+        run_lmp("inputs/bridge.in", dict(REDUCED, floor=floor, out=out), timeout=1200)
+        return BridgeRupture(str(out / f"top_U0.15_floor{floor}" / "bridge.dump")).run()
+
+    with ThreadPoolExecutor(2) as pool:
+        return dict(zip(("yes", "no"), pool.map(stretch, ("yes", "no"))))
 
 
 def test_bridge_ruptures_with_the_floor_only(bridges):
@@ -40,7 +41,6 @@ def test_liquid_is_conserved_and_symmetric_wetting_splits_it_evenly(bridges):
     a = bridges["yes"]
     r = a.results
     total = r.n_top[-1] + r.n_bottom[-1] + r.n_free[-1] + r.n_bridge[-1]
-    meta = json.load(open(a.meta_path)) if hasattr(a, "meta_path") else None
     assert total == r.summary["n_liquid"]
     assert r.summary["n_liquid"] == int(np.sum(r.n_top[0] + r.n_bottom[0] + r.n_free[0] + r.n_bridge[0]))
     assert 0.3 < r.summary["omega"] < 0.7

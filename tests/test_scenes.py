@@ -21,21 +21,27 @@ def channel(tmp_path, etastar, steps=1500):
 def test_wall_without_ivf_is_frictionless(tmp_path):
     """Sec. 3.4: the IPF and the pressure exert no tangential force on a liquid sliding
     along a flat wall.  With eta* = 0 the liquid between two plates falls freely: its mean
-    velocity is -g t to 2% (the wall force acts from the half-spaced skins, whose
-    corrugation is negligible; a repulsion from the lattice itself would brake it)."""
+    velocity follows -g t within the stick-slip of the wall's corrugation (the liquid
+    rows pass over the wall particles: +-10% while it slides less than one spacing,
+    1.2 ms here), never braked below 0.97 g t.  A wall force acting from the lattice
+    itself instead of the half-spaced skins is a friction (docs/calibration.md: the 1.2 mm
+    channel then reaches a steady 0.034 m/s)."""
     t, vy, meta = channel(tmp_path, 0.0)
     keep = t > 0
-    np.testing.assert_allclose(vy[keep], -meta["g"] * t[keep], rtol=0.02)
+    ratio = vy[keep] / (-meta["g"] * t[keep])
+    assert np.all(ratio > 0.97) and np.all(ratio < 1.12), ratio
 
 
 def test_ivf_is_the_wall_friction(tmp_path):
-    """With eta* = 0.006 Pa s (Sec. 4.5) the same liquid is braked: after 1.2 ms its mean
-    velocity is below 85% of free fall, and its deceleration grows with its speed."""
-    t, vy, meta = channel(tmp_path, 0.006)
-    free = -meta["g"] * t
-    assert vy[-1] > 0.85 * free[-1]          # both negative: |vy| < 0.85 |free|
-    lag = (free - vy) / free
-    assert lag[-1] > lag[len(lag) // 2] > 0.0
+    """With eta* = 0.006 Pa s (Sec. 4.5) the same liquid is braked.  Over 4.8 ms (twice the
+    time viscosity needs to carry the wall's drag to the middle, (W/2)^2/nu = 2.3 ms) its
+    mean velocity falls below 80% of that of the frictionless run (which shares the
+    corrugation's stick-slip), and the lag grows with time."""
+    t, vy_ivf, _ = channel(tmp_path, 0.006, steps=6000)
+    _, vy_free, _ = channel(tmp_path, 0.0, steps=6000)
+    ratio = vy_ivf[1:] / vy_free[1:]
+    assert ratio[-1] < 0.8, ratio
+    assert ratio[-1] < ratio[len(ratio) // 2] < 1.0
 
 
 def test_surface_tension_is_linear_in_alpha1(tmp_path):

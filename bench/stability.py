@@ -1,0 +1,136 @@
+"""capsph stability window: short runs of the capillary tube (inputs/tube.in, doubled
+spacing L0 = 5e-5 m) at the extremes of every parameter, each from one shared
+equilibrated state, reporting whether the run stays bounded or what stopped or warned.
+
+    .venv/bin/python bench/stability.py             # ~15 min on 2 cores
+    .venv/bin/python bench/stability.py --only c    # the cases whose name starts so
+
+For each case: the LAMMPS exit (ok / stopped), the first guard ERROR or WARNING line,
+max |rho/rho0 - 1| of the liquid over the thermo rows, the kinetic energy at the end
+relative to the largest of the base case (the same motion at the default parameters),
+and the liquid particle count (none may be lost).  Writes docs/data/stability.csv and
+docs/data/stability.md (the table of docs/stability.md) and prints progress.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import re
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PLUGIN = os.path.join(ROOT, "build", "capsph.so")
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+BASE = {"L0": 5e-5, "tequil": 0.004, "duration": 0.002, "nframes": 10, "U": 0.02,
+        "direction": "advancing", "etastar": 0.003}
+ETA_PER_AV = 0.040 / 0.225      # Pa s per unit alpha near the default (docs/calibration.md)
+
+# (name, parameter, value shown, variables over BASE, expectation)
+CASES = [
+    ("base", "-", "defaults", {}, "inside"),
+    ("Ca_1e-6", "Ca", "1e-6 (U = 7 um/s)", {"U": 7e-6}, "inside"),
+    ("Ca_1e-1", "Ca", "1e-1 (U = 0.7 m/s)", {"U": 0.7}, "inside"),
+    ("eta_0.017", "eta (Pa s)", "0.017 (av 0.07)", {"av": 0.07}, "inside"),
+    ("eta_0.013", "eta (Pa s)", "0.013 (av 0.05)", {"av": 0.05}, "outside"),
+    ("eta_0.185", "eta (Pa s)", "0.185 (av 0.9)", {"av": 0.9}, "inside"),
+    ("etastar_0", "eta* (Pa s)", "0", {"etastar": 0.0}, "inside"),
+    ("etastar_0.3", "eta* (Pa s)", "0.3 (IVF number 0.096)", {"etastar": 0.3}, "inside"),
+    ("etastar_1", "eta* (Pa s)", "1.0 (IVF number 0.32)", {"etastar": 1.0}, "outside"),
+    ("etastar_5", "eta* (Pa s)", "5.0 (IVF number 1.6)", {"etastar": 5.0}, "outside"),
+    ("alpha2_0", "alpha2 (J)", "0", {"alpha2": 0.0}, "inside"),
+    ("alpha2_7e-4", "alpha2 (J)", "7e-4", {"alpha2": 7e-4}, "inside"),
+    ("dt_1.0", "dt / CFL limit", "1.0", {"dtfac": 1.0}, "inside"),
+    ("dt_2.0", "dt / CFL limit", "2.0", {"dtfac": 2.0}, "outside"),
+    ("dt_4.0", "dt / CFL limit", "4.0", {"dtfac": 4.0}, "outside"),
+    ("c_10", "c (m/s)", "10", {"c": 10.0}, "outside"),
+    ("c_3", "c (m/s)", "3 (thesis)", {"c": 3.0}, "outside"),
+    ("c_1", "c (m/s)", "1", {"c": 1.0}, "outside"),
+    ("c_84", "c (m/s)", "84 (2x default)", {"c": 84.0}, "inside"),
+]
+
+
+def thermo_rows(out: str) -> list:
+    rows, cols = [], None
+    for line in out.splitlines():
+        parts = line.split()
+        if parts[:1] == ["Step"]:
+            cols, rows = parts, []
+            continue
+        if cols and len(parts) == len(cols):
+            try:
+                rows.append(dict(zip(cols, map(float, parts))))
+            except ValueError:
+                cols = None
+        elif cols and rows:
+            cols = None
+    return rows
+
+
+def run_case(case, equil: str, out: str) -> dict:
+    name, param, shown, extra, expect = case
+    v = dict(BASE, **extra)
+    cmd = ["lmp", "-in", "inputs/tube.in", "-log", "none", "-var", "plugin", PLUGIN,
+           "-var", "out", os.path.join(out, name), "-var", "equil", equil]
+    for k, val in v.items():
+        cmd += ["-var", k, str(val)]
+    t0 = time.time()
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=ENV)
+    text = p.stdout + p.stderr
+    err = next((l for l in text.splitlines() if l.startswith("ERROR")), "")
+    warn = next((l for l in text.splitlines() if l.startswith("WARNING: fix sph/guard")), "")
+    rows = thermo_rows(text)
+    rho = [max(abs(r["c_rhomax"] / 1000.0 - 1), abs(r["c_rhomin"] / 1000.0 - 1)) for r in rows
+           if "c_rhomax" in r]
+    ke = [r["c_ke"] for r in rows if "c_ke" in r]
+    natoms = re.findall(r"Loop time of [0-9.eE+-]+ on \d+ procs for (\d+) steps with (\d+) atoms", text)
+    return {"case": name, "parameter": param, "value": shown, "expected": expect,
+            "status": "stopped" if (p.returncode or err) else ("warned" if warn else "bounded"),
+            "message": re.sub(r"\s*\(/.*?\)$", "", (err or warn))[:240],
+            "max_density_error": max(rho) if rho else float("nan"),
+            "ke_end": ke[-1] if ke else float("nan"),
+            "steps": int(natoms[-1][0]) if natoms else 0, "atoms": int(natoms[-1][1]) if natoms else 0,
+            "wall_s": round(time.time() - t0, 1)}
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--only", help="run only the cases whose name starts with this")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--out", default=os.path.join(ROOT, "runs", "stability"))
+    a = p.parse_args(argv)
+    cases = [c for c in CASES if not a.only or c[0].startswith(a.only) or c[0] == "base"]
+    os.makedirs(a.out, exist_ok=True)
+    equil = os.path.join(a.out, "equil_stability.restart")
+    if not os.path.exists(equil):          # the base case writes the shared equilibrium
+        print("stability: equilibrating (the base case) ...", flush=True)
+    rows = [run_case(cases[0], equil, a.out)]
+    print(f"  {rows[0]['case']}: {rows[0]['status']} ({rows[0]['wall_s']} s)", flush=True)
+    with ThreadPoolExecutor(a.jobs) as pool:
+        for k, r in enumerate(pool.map(lambda c: run_case(c, equil, a.out), cases[1:]), 2):
+            rows.append(r)
+            print(f"  [{k}/{len(cases)}] {r['case']}: {r['status']} {r['message'][:90]}", flush=True)
+    ke0 = rows[0]["ke_end"]
+    for r in rows:
+        r["ke_end_over_base"] = r["ke_end"] / ke0 if ke0 else float("nan")
+    data = os.path.join(ROOT, "docs", "data")
+    os.makedirs(data, exist_ok=True)
+    with open(os.path.join(data, "stability.csv"), "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(data, "stability.md"), "w") as fh:
+        fh.write("| parameter | value | expected | result | max abs(rho/rho0 - 1) | KE end / base | message |\n")
+        fh.write("|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            fh.write(f"| {r['parameter']} | {r['value']} | {r['expected']} | {r['status']} | "
+                     f"{r['max_density_error']:.3g} | {r['ke_end_over_base']:.3g} | {r['message']} |\n")
+    print(f"wrote {data}/stability.csv and stability.md")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
