@@ -76,6 +76,7 @@ void PairCapsphIPF::derive()
 {
   h1 = h1f * h;
   h2 = h2f * h;
+  inv_h2sq = 1.0 / (h2 * h2);
   cut_global = 2.0 * h2;
   if (C != 0.0) cut_global = 2.0 * MAX(h1, h2);
 }
@@ -173,9 +174,33 @@ inline double PairCapsphIPF::energy_force(double r, double a, double &fpair) con
   return a * (C * we1 - D * we2);
 }
 
+/* The attractive spline alone (C = 0, the default): F/r from dWe/q, with no sqrt or
+   division on the near branch (q <= 1, 0.5 of the reach in 2D area: ~1/4 of the pairs).
+   fpair = -(1/r) dU/dr = alpha D (dWe/dq / q) / h2^2 (Eq. 3.25). */
+inline double PairCapsphIPF::attraction_fpair(double rsq, double a, double &evdwl, int eflag) const
+{
+  const double qsq = rsq * inv_h2sq;
+  double dwe_over_q;
+  if (qsq <= 1.0) {
+    const double q = sqrt(qsq);
+    dwe_over_q = -3.0 + 2.25 * q;
+    if (eflag) evdwl = -a * D * (1.0 - 1.5 * qsq + 0.75 * qsq * q);
+  } else {
+    const double q = sqrt(qsq);
+    const double b = 2.0 - q;
+    dwe_over_q = -0.75 * b * b / q;
+    if (eflag) evdwl = -a * D * 0.25 * b * b * b;
+  }
+  return a * D * dwe_over_q * inv_h2sq;
+}
+
 void PairCapsphIPF::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (C == 0.0) {
+    compute_attraction_only();
+    return;
+  }
 
   double **x = atom->x;
   double **f = atom->f;
@@ -218,6 +243,57 @@ void PairCapsphIPF::compute(int eflag, int vflag)
       }
       if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
     }
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+void PairCapsphIPF::compute_attraction_only()
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const int eflag_any = eflag_either;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const double *cutsqi = cutsq[itype];
+    const double *alphai = alpha[itype];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const int jtype = type[j];
+      if (rsq >= cutsqi[jtype]) continue;
+
+      double evdwl = 0.0;
+      const double fpair = attraction_fpair(rsq, alphai[jtype], evdwl, eflag_any);
+      fxi += delx * fpair;
+      fyi += dely * fpair;
+      fzi += delz * fpair;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= delx * fpair;
+        f[j][1] -= dely * fpair;
+        f[j][2] -= delz * fpair;
+      }
+      if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
   }
   if (vflag_fdotr) virial_fdotr_compute();
 }

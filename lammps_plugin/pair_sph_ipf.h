@@ -30,6 +30,7 @@ class PairCapsphIPF : public Pair {
   double C, D;           // Eq. 3.24 constants (dimensionless)
   double h1f, h2f;       // h1 / h, h2 / h
   double h1, h2;         // absolute widths of the repulsive and attractive splines
+  double inv_h2sq = 0.0; // 1 / h2^2
   double cut_global;     // 2 max(h1 [if C != 0], h2)
   double **alpha;        // per type pair strength (J): alpha1 liquid-liquid, alpha2 liquid-solid
   int **active;          // 0 for 'pair_coeff I J none'
@@ -38,6 +39,8 @@ class PairCapsphIPF : public Pair {
   void allocate();
   void derive();
   inline double energy_force(double r, double a, double &fpair) const;
+  inline double attraction_fpair(double rsq, double a, double &evdwl, int eflag) const;
+  void compute_attraction_only();
 };
 
 }    // namespace LAMMPS_NS

@@ -339,6 +339,8 @@ template <class K> void PairCapsphTait::eval()
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double *cutsqi = cutsq[itype];
+    // the i sums stay in registers over the j loop
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, sxi = 0.0, syi = 0.0, szi = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -387,19 +389,19 @@ template <class K> void PairCapsphTait::eval()
 
       // momentum, Eq. 3.31: f_i = -m_i m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij
       const double fpair = -mi * mj * (pi_ + pj_ + piij) * fw;
-      f[i][0] += delx * fpair;
-      f[i][1] += dely * fpair;
-      f[i][2] += delz * fpair;
+      fxi += delx * fpair;
+      fyi += dely * fpair;
+      fzi += delz * fpair;
       // continuity, Eq. 3.15
-      drho[i] += mj * vdotr * fw;
+      drhoi += mj * vdotr * fw;
 
       // XSPH sum, Eq. 3.20 in the standard form (v_j - v_i), liquid pairs only
       double wx = 0.0;
       if (xsph_flag && !isolid && !jsolid) {
         wx = 2.0 * norm * wf / (rhoi + rho[j]);
-        xsph[i][0] -= mj * wx * dvx;
-        xsph[i][1] -= mj * wx * dvy;
-        xsph[i][2] -= mj * wx * dvz;
+        sxi -= mj * wx * dvx;
+        syi -= mj * wx * dvy;
+        szi -= mj * wx * dvz;
       }
 
       if (newton_pair || j < nlocal) {
@@ -415,6 +417,15 @@ template <class K> void PairCapsphTait::eval()
       }
 
       if (evflag) ev_tally(i, j, nlocal, newton_pair, 0.0, 0.0, fpair, delx, dely, delz);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    drho[i] += drhoi;
+    if (xsph_flag) {
+      xsph[i][0] += sxi;
+      xsph[i][1] += syi;
+      xsph[i][2] += szi;
     }
   }
 }

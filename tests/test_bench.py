@@ -1,0 +1,38 @@
+"""The benchmark harnesses (bench/) in their smoke modes: a few steps each, and they
+write their tables.  Timings are not asserted (the machine is noisy; bench/ reports
+ratios measured side by side); the tables' physics columns are."""
+import csv
+import math
+import subprocess
+import sys
+
+from lmp_run import MPI_ENV, ROOT
+
+
+def test_benchmark_smoke_writes_its_table(tmp_path):
+    import os
+    env = dict(os.environ, **MPI_ENV)
+    subprocess.run([sys.executable, "bench/run.py", "--smoke", "--out", str(tmp_path)], cwd=ROOT,
+                   check=True, env=env, capture_output=True, timeout=600)
+    rows = list(csv.DictReader(open(tmp_path / "smoke_results.csv")))
+    assert len(rows) == 10                                      # 5 cases x (1, 2 ranks)
+    assert {r["ranks"] for r in rows} == {"1", "2"}
+    for r in rows:
+        assert float(r["particle_steps_per_s"]) > 0 and math.isfinite(float(r["time_vs_baseline"]))
+        assert int(r["atoms"]) == 1600
+    base = [r for r in rows if r["model"] == "taitwater"]
+    assert all(float(r["time_vs_baseline"]) == 1.0 for r in base)
+    assert (tmp_path / "smoke_results.md").read_text().count("\n| ") >= 10
+
+
+def test_accuracy_smoke_writes_its_table(tmp_path):
+    subprocess.run([sys.executable, "bench/accuracy.py", "--smoke", "--out", str(tmp_path / "runs"),
+                    "--data", str(tmp_path), "--figure", str(tmp_path / "pareto.png")], cwd=ROOT,
+                   check=True, capture_output=True, timeout=600)
+    rows = list(csv.DictReader(open(tmp_path / "speed_accuracy.csv")))
+    assert len(rows) == 9 and not any(r["error"] for r in rows)
+    # a slab of liquid always has a positive surface tension and a bulk near rho0
+    assert all(float(r["gamma"]) > 0 for r in rows)
+    assert all(abs(float(r["rho_bulk"]) / 1000.0 - 1) < 0.05 for r in rows)
+    assert float(rows[0]["gamma_rel_error"]) == 0.0
+    assert (tmp_path / "pareto.png").stat().st_size > 0
