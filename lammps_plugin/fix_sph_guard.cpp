@@ -79,7 +79,7 @@ FixCapsphGuard::FixCapsphGuard(LAMMPS *lmp, int narg, char **arg) :
 
 FixCapsphGuard::~FixCapsphGuard() { delete[] id_dtlimit; }
 
-int FixCapsphGuard::setmask() { return END_OF_STEP; }
+int FixCapsphGuard::setmask() { return END_OF_STEP | PRE_EXCHANGE; }
 
 void FixCapsphGuard::init()
 {
@@ -107,6 +107,30 @@ void FixCapsphGuard::setup(int)
 void FixCapsphGuard::end_of_step() { check(false); }
 
 /* ----------------------------------------------------------------------
+   before atoms migrate (a reneighbouring step): a particle already outside a
+   non-periodic face would be deleted by the exchange ("Lost atoms"); name it now.
+   A cheap scan; the full check only when some rank has such a particle.
+------------------------------------------------------------------------- */
+
+void FixCapsphGuard::pre_exchange()
+{
+  double **x = atom->x;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  int outside = 0;
+  for (int i = 0; i < nlocal && !outside; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int d = 0; d < domain->dimension; d++)
+      if (!domain->periodicity[d] && (x[i][d] < domain->boxlo[d] || x[i][d] > domain->boxhi[d] ||
+                                      !std::isfinite(x[i][d])))
+        outside = 1;
+  }
+  int any = 0;
+  MPI_Allreduce(&outside, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) check(false, true);
+}
+
+/* ----------------------------------------------------------------------
    a collective stop: the owner of the offending particle (smallest ID) sends
    its numbers to everybody, so that every rank stops with the same message
 ------------------------------------------------------------------------- */
@@ -118,7 +142,7 @@ void FixCapsphGuard::report(int, double *info, const char *what)
              update->ntimestep, info[1], info[2], info[3], info[4], info[5], info[6], info[7], update->dt);
 }
 
-void FixCapsphGuard::check(bool at_setup)
+void FixCapsphGuard::check(bool at_setup, bool at_exchange)
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -146,12 +170,19 @@ void FixCapsphGuard::check(bool at_setup)
       k = 1;
     } else {
       const double r0 = rho0_user > 0.0 ? rho0_user : rho0[type[i]];
-      if (r0 > 0.0 && (rho[i] < rho_lo * r0 || rho[i] > rho_hi * r0)) k = 2;
-      for (int d = 0; d < domain->dimension && !k; d++) {
+      const bool dens = r0 > 0.0 && (rho[i] < rho_lo * r0 || rho[i] > rho_hi * r0);
+      bool escaping = false, out = false;
+      for (int d = 0; d < domain->dimension; d++) {
         if (domain->periodicity[d]) continue;
         const double xn = x[i][d] + 2.0 * dt * v[i][d];
-        if (xn < domain->boxlo[d] || xn > domain->boxhi[d]) k = 3;
+        escaping = escaping || xn < domain->boxlo[d] || xn > domain->boxhi[d];
+        out = out || x[i][d] < domain->boxlo[d] || x[i][d] > domain->boxhi[d];
       }
+      // before an exchange, a particle already out of the box is the news (its density
+      // went wrong on the way out); otherwise the density jump comes first
+      if (at_exchange && out) k = 3;
+      else if (dens) k = 2;
+      else if (escaping) k = 3;
     }
     if (k) {
       kind = k;
@@ -190,6 +221,9 @@ void FixCapsphGuard::check(bool at_setup)
       report(k, info, fmt::format("has density outside the limit [{}, {}] rho0 (a density jump: "
                                   "the run went unstable: dt too large or c too small for the forces)",
                                   rho_lo, rho_hi).c_str());
+    else if (at_exchange)
+      report(k, info, "has left the box through a non-periodic face (a particle escaping: "
+                      "check the wall force and the time step)");
     else report(k, info, "is about to leave the box through a non-periodic face (a particle escaping: "
                     "check the wall force and the time step)");
   }
@@ -199,7 +233,7 @@ void FixCapsphGuard::check(bool at_setup)
     error->all(FLERR, "fix sph/guard: {} particles of group {} were lost before step {} "
                "(they left the box; check the wall force and the time step)", ngroup0 - n,
                group->names[igroup], update->ntimestep);
-  if (dtlimit) check_dt(at_setup);
+  if (dtlimit && !at_exchange) check_dt(at_setup);
 }
 
 void FixCapsphGuard::check_dt(bool at_setup)

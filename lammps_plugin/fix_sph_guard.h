@@ -16,6 +16,7 @@ class FixCapsphGuard : public Fix {
   void init() override;
   void setup(int) override;
   void end_of_step() override;
+  void pre_exchange() override;
   double compute_scalar() override;
   double compute_vector(int) override;
 
@@ -32,7 +33,7 @@ class FixCapsphGuard : public Fix {
   int nadapt;               // number of dt changes
   double last_limit;
 
-  void check(bool at_setup);
+  void check(bool at_setup, bool at_exchange = false);
   void check_dt(bool at_setup);
   void report(int, double *, const char *);
 };

@@ -174,8 +174,8 @@ inline double PairCapsphIPF::energy_force(double r, double a, double &fpair) con
   return a * (C * we1 - D * we2);
 }
 
-/* The attractive spline alone (C = 0, the default): F/r from dWe/q, with no sqrt or
-   division on the near branch (q <= 1, 0.5 of the reach in 2D area: ~1/4 of the pairs).
+/* The attractive spline alone (C = 0, the default): F/r from dWe/q, with no
+   division on the near branch (q <= 1: ~1/4 of the pairs in 2D).
    fpair = -(1/r) dU/dr = alpha D (dWe/dq / q) / h2^2 (Eq. 3.25). */
 inline double PairCapsphIPF::attraction_fpair(double rsq, double a, double &evdwl, int eflag) const
 {

@@ -3,7 +3,7 @@
    pair_style sph/wall [K <K>] [beta <beta_w>] [hw <h_w>]
    pair_coeff I J [<K> <beta_w> <h_w>]    |    pair_coeff I J none
    Defaults: K = 88.2 m^2/s^2 (0.05 c^2 at c = 42 m/s), beta_w = 1; h_w has no
-   default (a length: the decks use 0.5 L0); pair_coeff I J alone takes the values
+   default (a length: the decks use 0.4 L0 on the skin rows); pair_coeff I J alone takes the values
    of the pair_style line.
 
    F_ij / m_i = (K / beta_w) (r_ij / r^2) Wt(r / h_w) 2 m_j / (m_i + m_j)

@@ -118,6 +118,11 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("root", metavar="ROOT", help="folder with equil.dump and the run folders")
     t.add_argument("--t-start", type=float, help="average after this time (s); default half the run")
     t.add_argument("--out", help="output folder (default ROOT)")
+    b = sub.add_parser("bridge-table", help="rupture-mode and transfer-ratio table and plots of a set of bridge runs",
+                       description="table of the bridge runs under ROOT (inputs/bridge.in and the bridge "
+                                   "sweeps' layout): rupture mode at 3 mm and at the end, rupture gap, omega")
+    b.add_argument("root", metavar="ROOT", help="folder holding the <mode>_U<U>_floor<floor> run folders")
+    b.add_argument("--out", help="output folder (default ROOT)")
     return p
 
 
@@ -153,6 +158,16 @@ def main(argv=None) -> int:
     args = parser().parse_args(argv)
     if args.scene == "sweep":
         return _sweep_main(args)
+    if args.scene == "bridge-table":
+        from . import bridge_table
+        try:
+            files = bridge_table.bridge_table(args.root, args.out)
+        except (io.NotConvergedError, FileNotFoundError) as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        print(bridge_table.summary_line(files))
+        print(f"wrote {', '.join(sorted(files.values()))}")
+        return 0
     if args.scene == "tube-table":
         from . import tube_table
         try:

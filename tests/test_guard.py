@@ -93,6 +93,20 @@ fix guard liquid sph/guard 1
     assert "particle 5" in msg and "about to leave the box" in msg
 
 
+def test_particle_out_between_checks_is_named_not_lost(tmp_path):
+    """With checks only every 1000 steps a particle can cross a non-periodic face between
+    two of them; the guard names it at the reneighbouring before the exchange would delete
+    it, instead of LAMMPS's bare 'Lost atoms' at the next thermo output."""
+    with pytest.raises(LammpsError) as err:
+        with_extra(tmp_path, """
+velocity liquid set NULL NULL 0.0
+set atom 5 vx 300.0
+fix guard liquid sph/guard 1000
+""")
+    msg = err.value.message
+    assert "particle 5" in msg and "has left the box" in msg and "Lost atoms" not in msg
+
+
 def test_nonfinite_state_stops_the_run(tmp_path):
     with pytest.raises(LammpsError) as err:
         with_extra(tmp_path, """
