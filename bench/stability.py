@@ -6,7 +6,8 @@ equilibrated state, reporting whether the run stays bounded or what stopped or w
     .venv/bin/python bench/stability.py --only c    # the cases whose name starts so
 
 For each case: the LAMMPS exit (ok / stopped), the first guard ERROR or WARNING line,
-max |rho/rho0 - 1| of the liquid over the thermo rows, the kinetic energy at the end
+the largest and smallest rho/rho0 of the liquid over the thermo rows (with the floor on,
+low densities are harmless: debris and free-surface particles exert no pressure), the kinetic energy at the end
 relative to the largest of the base case (the same motion at the default parameters),
 and the liquid particle count (none may be lost).  Writes docs/data/stability.csv and
 docs/data/stability.md (the table of docs/stability.md) and prints progress.
@@ -83,14 +84,15 @@ def run_case(case, equil: str, out: str) -> dict:
     err = next((l for l in text.splitlines() if l.startswith("ERROR")), "")
     warn = next((l for l in text.splitlines() if l.startswith("WARNING: fix sph/guard")), "")
     rows = thermo_rows(text)
-    rho = [max(abs(r["c_rhomax"] / 1000.0 - 1), abs(r["c_rhomin"] / 1000.0 - 1)) for r in rows
-           if "c_rhomax" in r]
+    rhomax = [r["c_rhomax"] / 1000.0 for r in rows if "c_rhomax" in r]
+    rhomin = [r["c_rhomin"] / 1000.0 for r in rows if "c_rhomin" in r]
     ke = [r["c_ke"] for r in rows if "c_ke" in r]
     natoms = re.findall(r"Loop time of [0-9.eE+-]+ on \d+ procs for (\d+) steps with (\d+) atoms", text)
     return {"case": name, "parameter": param, "value": shown, "expected": expect,
             "status": "stopped" if (p.returncode or err) else ("warned" if warn else "bounded"),
             "message": re.sub(r"\s*\(/.*?\)$", "", (err or warn))[:240],
-            "max_density_error": max(rho) if rho else float("nan"),
+            "max_rho_over_rho0": max(rhomax) if rhomax else float("nan"),
+            "min_rho_over_rho0": min(rhomin) if rhomin else float("nan"),
             "ke_end": ke[-1] if ke else float("nan"),
             "steps": int(natoms[-1][0]) if natoms else 0, "atoms": int(natoms[-1][1]) if natoms else 0,
             "wall_s": round(time.time() - t0, 1)}
@@ -123,11 +125,12 @@ def main(argv=None) -> int:
         w.writeheader()
         w.writerows(rows)
     with open(os.path.join(data, "stability.md"), "w") as fh:
-        fh.write("| parameter | value | expected | result | max abs(rho/rho0 - 1) | KE end / base | message |\n")
-        fh.write("|---|---|---|---|---|---|---|\n")
+        fh.write("| parameter | value | expected | result | max rho/rho0 | min rho/rho0 | KE end / base | message |\n")
+        fh.write("|---|---|---|---|---|---|---|---|\n")
         for r in rows:
+            msg = r["message"].replace("|", "/")
             fh.write(f"| {r['parameter']} | {r['value']} | {r['expected']} | {r['status']} | "
-                     f"{r['max_density_error']:.3g} | {r['ke_end_over_base']:.3g} | {r['message']} |\n")
+                     f"{r['max_rho_over_rho0']:.3f} | {r['min_rho_over_rho0']:.3f} | {r['ke_end_over_base']:.3g} | {msg} |\n")
     print(f"wrote {data}/stability.csv and stability.md")
     return 0
 

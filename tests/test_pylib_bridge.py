@@ -145,3 +145,30 @@ def test_force_formulas():
     assert bridge.eq210_force_2d(a, g, theta, H) == pytest.approx(2 * g * (1 + r_n / R), rel=1e-12)
     # Eq. 2.10 (3D): a cylinder (theta = 90) gives pi R1 gamma
     assert bridge.capillary_force_3d(1e-3, g, 90.0, 2e-3) == pytest.approx(math.pi * 1e-3 * g, rel=1e-12)
+
+
+def test_bridge_table_collects_runs_and_maps_alpha2_to_angles(tmp_path):
+    """bridge-table: one row per run folder from meta.json and the analysis summary; alpha2
+    becomes the calibrated static angle (5.69e-4 J -> 38.4 deg, the sessile table's end);
+    the rupture map and transfer plots are written."""
+    import json
+    from pylib import bridge_table, io as pio
+    cases = [(0.03, 5.64e-4, 6.23e-4, 0.0032, 0.62), (0.1, 5.64e-4, 5.06e-4, None, None),
+             (0.1, 5.64e-4, 6.23e-4, 0.0034, 0.51)]
+    for k, (U, at, ab, gap, om) in enumerate(cases):
+        d = tmp_path / f"g{k}" / f"both_U{U}_flooryes"
+        (d / "analysis").mkdir(parents=True)
+        (d / "bridge.dump").write_text("")
+        pio.write_meta(str(d), {"U": U, "mode": "both", "floor": 1, "alpha2top": at, "alpha2bot": ab})
+        json.dump({"mode": "ruptured" if gap else "not ruptured", "mode_at_gapmode": "not ruptured",
+                   "rupture_gap": gap, "rupture_time": gap and gap / U, "final_gap": 4.5e-3,
+                   "omega": om, "omega_bottom": om and 1 - om, "omega_satellite": om and 0.0,
+                   "satellite_sizes": []}, open(d / "analysis" / "bridge_summary.json", "w"))
+    files = bridge_table.bridge_table(str(tmp_path))
+    rows = json.load(open(files["json"]))["runs"]
+    assert len(rows) == 3
+    assert bridge_table.angle_of(5.69e-4) == pytest.approx(38.42, abs=0.01)
+    assert rows[0]["theta_top"] == pytest.approx(40.1, abs=0.2)
+    assert rows[0]["theta_bottom"] == pytest.approx(20.1, abs=0.5)     # extrapolated end
+    assert {r["mode_end"] for r in rows} == {"ruptured", "not ruptured"}
+    assert os.path.getsize(files["rupture_map"]) > 0 and os.path.getsize(files["transfer"]) > 0
