@@ -5,7 +5,9 @@ pylib/slab.py): it carries the whole liquid model (SPH pressure, artificial visc
 IPF cohesion, XSPH, EOS) and converges in 2 ms of physical time, so each setting is a
 short run.  Every setting runs the same slab (1.5 mm x 1.2 mm of liquid, 2 ms) and is
 compared with the finest one (L0 = 2.5e-5 m, Wendland C2, c = 42 m/s, dt = 0.9 x the
-CFL limit): the error of gamma and of the bulk density, and the wall time on one core.
+CFL limit): the error of gamma and of the bulk density, and the cost: the CPU time of the
+run's loop on one core (LAMMPS's loop time x its CPU share, so that other work on the
+machine does not count).
 
     .venv/bin/python bench/accuracy.py            # ~10 min on 2 cores
     .venv/bin/python bench/accuracy.py --smoke    # tiny, seconds (harness check)
@@ -65,10 +67,17 @@ def run_setting(name, variables, out, smoke):
     if p.returncode or err:
         return {"setting": name, "error": err or f"exit {p.returncode}"}
     loop = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", text)
+    cpu = re.findall(r"([0-9.]+)% CPU use with", text)
+    with open(os.path.join(run_dir, "lammps_output.txt"), "w") as fh:
+        fh.write(text)
     neigh = re.findall(r"Ave neighs/atom = ([0-9.eE+-]+)", text)
     from pylib.slab import SlabTension
     s = SlabTension(run_dir).run().results["summary"]
-    return {"setting": name, "wall_s": float(loop[-1][0]), "steps": int(loop[-1][1]),
+    wall = float(loop[-1][0])
+    # the cost is the CPU time of the loop (wall x the CPU share LAMMPS reports): on a
+    # shared machine the wall time also counts the time the core was taken by others
+    cpu_s = wall * float(cpu[-1]) / 100.0 if cpu else wall
+    return {"setting": name, "wall_s": cpu_s, "loop_wall_s": wall, "steps": int(loop[-1][1]),
             "atoms": int(loop[-1][2]), "neighbours_per_atom": float(neigh[-1]) if neigh else float("nan"),
             "gamma": s["gamma"], "gamma_err": s["gamma_err"], "rho_bulk": s["rho_bulk"], "error": ""}
 
@@ -84,7 +93,7 @@ def pareto_plot(path, rows):
                     xytext=(3, 3), textcoords="offset points")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("wall time on one core [s] (2 ms of physical time)")
+    ax.set_xlabel("CPU time on one core [s] (2 ms of physical time)")
     ax.set_ylabel("|gamma - gamma_ref| / gamma_ref (ref: 1e-4 = the ref's own)")
     return plots.save(fig, path)
 
@@ -124,7 +133,7 @@ def main(argv=None) -> int:
         w.writeheader()
         w.writerows(rows)
     with open(os.path.join(a.data, "speed_accuracy.md"), "w") as fh:
-        fh.write("| setting | knob | particles | steps | neighbours | wall time (s) | time / ref | gamma (N/m) | gamma error | bulk rho (kg/m3) |\n")
+        fh.write("| setting | knob | particles | steps | neighbours | CPU time (s) | time / ref | gamma (N/m) | gamma error | bulk rho (kg/m3) |\n")
         fh.write("|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             if r.get("error"):
