@@ -67,6 +67,12 @@ two rounds: the first pending case of each group (round-robin over the ranks), a
 then the rest (groups with a success round-robin case by case, groups still without one
 kept whole on one rank).
 
+Preparation - a definition may give ``"prepare": {"name": value, ...}``: variables that make
+the deck write the group's shared state and stop (the tube and bridge decks:
+``stop_after_equil yes``).  In the subprocess mode each group without a finished case then
+first runs its preparation alone on all the cores (``mpirun -np jobs x nprocs``, in
+``<group out>/prepare``, with its own ``DONE``), and its cases start together.
+
 Progress: a tqdm bar over the cases and one status line per finished case (in the mpi4py
 mode the status lines only, prefixed by the rank); the summary gives done / skipped /
 failed and the total wall time.
@@ -105,7 +111,7 @@ DONE, FAILED = "DONE", "FAILED"
 STDOUT, LOG = "stdout.txt", "log.lammps"
 DEFINITION_KEYS = {"name", "description", "deck", "base", "grid", "cases", "share_out_across",
                    "result_dir", "placeholders", "analysis", "analysis_args",
-                   "expected_minutes_2cores"}
+                   "expected_minutes_2cores", "prepare"}
 
 
 class SweepError(RuntimeError):
@@ -148,6 +154,7 @@ class Sweep:
     unset_placeholders: tuple = ()
     expected_minutes_2cores: float | None = None
     description: str = ""
+    prepare: dict | None = None
 
     def __post_init__(self):
         self.root = os.path.abspath(self.root or os.path.join(DEFAULT_ROOT, self.name))
@@ -292,7 +299,8 @@ def sweep_from_dict(definition: dict, root: str | None = None, overrides: dict |
                  analysis_args=tuple(definition.get("analysis_args") or ()), root=root,
                  unset_placeholders=unset,
                  expected_minutes_2cores=definition.get("expected_minutes_2cores"),
-                 description=definition.get("description", ""))
+                 description=definition.get("description", ""),
+                 prepare=definition.get("prepare"))
 
 
 def builtin_sweeps() -> list:
@@ -607,11 +615,47 @@ def _report(bar, result: CaseResult, quiet: bool):
     bar.update(1)
 
 
+def prepare_case(sweep: Sweep, group_cases: list) -> Case:
+    """The preparation run of a group: its first case's variables plus the definition's
+    ``prepare`` ones (e.g. ``stop_after_equil yes``: the deck writes the group's shared
+    equilibrium and stops), in ``<group out>/prepare``."""
+    first = group_cases[0]
+    return Case(f"{os.path.relpath(first.group, sweep.root)}/prepare", first.deck,
+                {**first.variables, **sweep.prepare}, os.path.join(first.group, "prepare"))
+
+
+def prepare_groups(sweep: Sweep, to_run: list, finished_groups: set, nprocs: int, lmp: str,
+                   timeout, quiet: bool) -> set:
+    """With a ``prepare`` entry: before the cases, each group that has no finished case runs
+    its preparation alone on all the cores (``mpirun -np jobs x nprocs``), so that its cases
+    then start together instead of waiting for a first one.  Returns the groups prepared
+    (a failed preparation is reported and its group falls back to the first-case rule)."""
+    if not sweep.prepare:
+        return set()
+    done = set()
+    for group, cases in sweep.groups.items():
+        if group in finished_groups or not any(c.group == group for c in to_run):
+            continue
+        case = prepare_case(sweep, cases)
+        if is_done(case):
+            done.add(group)
+            continue
+        if not quiet:
+            print(f"preparing {case.name} on {nprocs} process(es) ...", flush=True)
+        result = run_case_subprocess(case, nprocs, 0, lmp=lmp, timeout=timeout)
+        if not quiet:
+            print(result.line(), flush=True)
+        if result.status == "done":
+            done.add(group)
+    return done
+
+
 def run_subprocess_mode(sweep: Sweep, to_run: list, skipped: list, jobs: int, nprocs: int,
                         retries: int, quiet: bool, lmp: str, timeout) -> list:
     """All of ``to_run`` as ``lmp`` processes; the results (skipped ones first)."""
     results = [CaseResult(c, "skipped") for c in skipped]
     finished_groups = {c.group for c in skipped}
+    finished_groups |= prepare_groups(sweep, to_run, finished_groups, jobs * nprocs, lmp, timeout, quiet)
 
     def launch(case):
         return run_case_subprocess(case, nprocs, retries, lmp=lmp, timeout=timeout)

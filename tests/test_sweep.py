@@ -137,6 +137,21 @@ def cases_of_groups(sizes):
             for g, n in sizes.items() for k in range(1, n + 1)]
 
 
+@needs_lmp
+def test_prepare_writes_the_shared_file_once_then_all_cases_run_together(tmp_path):
+    """With "prepare", each group first runs its preparation alone (it writes the shared
+    file and stops); no case then writes the shared file again, and a rerun skips it."""
+    s = sweep.sweep_from_dict(box_definition(prepare={"stop_after_equil": "yes"}), root=str(tmp_path))
+    summary = sweep.run_sweep(s, jobs=2, quiet=True)
+    assert len(summary.done) == 3
+    out = s.cases[0].variables["out"]
+    assert os.path.exists(os.path.join(out, "prepare", "DONE"))
+    assert os.path.exists(os.path.join(out, "equil.txt"))
+    for c in s.cases:
+        assert "equilibrated once" not in open(c.path("stdout.txt")).read()
+    assert sweep.prepare_groups(s, s.cases, set(), 2, "lmp", None, True) == {s.cases[0].group}
+
+
 def test_may_start_serialises_a_group_until_one_case_finished():
     a1, a2, b1 = cases_of_groups({"A": 2, "B": 1})
     assert sweep.may_start(a2, [], set()) and sweep.may_start(b1, [a1], set())
