@@ -94,7 +94,7 @@ def pareto_plot(path, rows):
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("CPU time on one core [s] (2 ms of physical time)")
-    ax.set_ylabel("|gamma - gamma_ref| / gamma_ref (ref: 1e-4 = the ref's own)")
+    ax.set_ylabel("relative error of gamma (1e-4: none)")
     return plots.save(fig, path)
 
 

@@ -620,7 +620,8 @@ def prepare_case(sweep: Sweep, group_cases: list) -> Case:
     ``prepare`` ones (e.g. ``stop_after_equil yes``: the deck writes the group's shared
     equilibrium and stops), in ``<group out>/prepare``."""
     first = group_cases[0]
-    return Case(f"{os.path.relpath(first.group, sweep.root)}/prepare", first.deck,
+    rel = os.path.relpath(first.group, sweep.root)
+    return Case("prepare" if rel == "." else f"{rel}/prepare", first.deck,
                 {**first.variables, **sweep.prepare}, os.path.join(first.group, "prepare"))
 
 

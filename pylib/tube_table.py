@@ -168,7 +168,8 @@ def plot_fits(path: str, rows, fits) -> str:
     ax.set_yscale("log")
     ax.set_xlabel("Ca = eta v_t / gamma")
     ax.set_ylabel("|cos theta_d - cos theta_s|")
-    ax.legend(fontsize=7)
+    if fits:
+        ax.legend(fontsize=7)
     return plots.save(fig, path)
 
 

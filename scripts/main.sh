@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # capsph main job: set up if needed, then the capillary tube (inputs/tube.in, thesis
-# Chapter 5) and its analysis.  Runs the main_tube sweep - one shared equilibration,
-# then advancing and receding at U = 20 mm/s with the interfacial viscous force
+# Chapter 5) and its analysis.  Runs the main_tube sweep - one shared equilibration on
+# both cores, then advancing and receding at U = 20 mm/s with the interfacial viscous force
 # (eta* = 0.003 Pa s) and without, two cases at a time - analyses every case and writes
 # the angle-vs-Ca table and plot to runs/main/ (tube_table.csv, tube_angles_vs_ca.png).
-# ~13 min on 2 cores the first time; a second run skips the finished cases (seconds).
+# ~14 min on 2 cores the first time; a second run skips the finished cases (seconds).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$ROOT/scripts/setup.sh"
