@@ -4,7 +4,7 @@
 # both cores, then advancing and receding at U = 20 mm/s with the interfacial viscous force
 # (eta* = 0.003 Pa s) and without, two cases at a time - analyses every case and writes
 # the angle-vs-Ca table and plot to runs/main/ (tube_table.csv, tube_angles_vs_ca.png).
-# ~14 min on 2 cores the first time; a second run skips the finished cases (seconds).
+# ~6 min on 2 cores the first time; a second run skips the finished cases (seconds).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$ROOT/scripts/setup.sh"
