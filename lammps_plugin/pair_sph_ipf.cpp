@@ -197,57 +197,14 @@ inline double PairCapsphIPF::attraction_fpair(double rsq, double a, double &evdw
 void PairCapsphIPF::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (C == 0.0) {
-    compute_attraction_only();
-    return;
-  }
-
-  double **x = atom->x;
-  double **f = atom->f;
-  const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const double *cutsqi = cutsq[itype];
-    const double *alphai = alpha[itype];
-
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const int jtype = type[j];
-      if (rsq >= cutsqi[jtype]) continue;
-
-      double fpair;
-      const double evdwl = energy_force(sqrt(rsq), alphai[jtype], fpair);
-      f[i][0] += delx * fpair;
-      f[i][1] += dely * fpair;
-      f[i][2] += delz * fpair;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= delx * fpair;
-        f[j][1] -= dely * fpair;
-        f[j][2] -= delz * fpair;
-      }
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
-    }
-  }
+  if (C == 0.0) eval<false>();
+  else eval<true>();
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-void PairCapsphIPF::compute_attraction_only()
+/* One loop over the list for both forms: CORE = false is the attraction alone (C = 0,
+   the default), evaluated by attraction_fpair without the repulsive spline. */
+template <bool CORE> void PairCapsphIPF::eval()
 {
   double **x = atom->x;
   double **f = atom->f;
@@ -279,8 +236,9 @@ void PairCapsphIPF::compute_attraction_only()
       const int jtype = type[j];
       if (rsq >= cutsqi[jtype]) continue;
 
-      double evdwl = 0.0;
-      const double fpair = attraction_fpair(rsq, alphai[jtype], evdwl, eflag_any);
+      double evdwl = 0.0, fpair;
+      if (CORE) evdwl = energy_force(sqrt(rsq), alphai[jtype], fpair);
+      else fpair = attraction_fpair(rsq, alphai[jtype], evdwl, eflag_any);
       fxi += delx * fpair;
       fyi += dely * fpair;
       fzi += delz * fpair;
@@ -295,7 +253,6 @@ void PairCapsphIPF::compute_attraction_only()
     f[i][1] += fyi;
     f[i][2] += fzi;
   }
-  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 double PairCapsphIPF::single(int, int, int itype, int jtype, double rsq, double, double, double &fforce)

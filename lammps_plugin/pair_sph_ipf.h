@@ -40,7 +40,7 @@ class PairCapsphIPF : public Pair {
   void derive();
   inline double energy_force(double r, double a, double &fpair) const;
   inline double attraction_fpair(double rsq, double a, double &evdwl, int eflag) const;
-  void compute_attraction_only();
+  template <bool CORE> void eval();
 };
 
 }    // namespace LAMMPS_NS

@@ -154,30 +154,30 @@ def analyse(scene: str, run_dir: str, options=()):
     return _run_analysis(parser().parse_args([scene, run_dir, *options]))
 
 
+def _table_main(build, summary_line) -> int:
+    """A table sub-command: ``build()`` writes the files; exit status 2 with a one-line
+    message for a missing or unfinished run folder."""
+    try:
+        files = build()
+    except (io.NotConvergedError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(summary_line(files))
+    print(f"wrote {', '.join(sorted(files.values()))}")
+    return 0
+
+
 def main(argv=None) -> int:
     args = parser().parse_args(argv)
     if args.scene == "sweep":
         return _sweep_main(args)
     if args.scene == "bridge-table":
         from . import bridge_table
-        try:
-            files = bridge_table.bridge_table(args.root, args.out)
-        except (io.NotConvergedError, FileNotFoundError) as exc:
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
-        print(bridge_table.summary_line(files))
-        print(f"wrote {', '.join(sorted(files.values()))}")
-        return 0
+        return _table_main(lambda: bridge_table.bridge_table(args.root, args.out), bridge_table.summary_line)
     if args.scene == "tube-table":
         from . import tube_table
-        try:
-            files = tube_table.tube_table(args.root, args.t_start, args.out)
-        except (io.NotConvergedError, FileNotFoundError) as exc:
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
-        print(tube_table.summary_line(files))
-        print(f"wrote {', '.join(sorted(files.values()))}")
-        return 0
+        return _table_main(lambda: tube_table.tube_table(args.root, args.t_start, args.out),
+                           tube_table.summary_line)
     try:
         analysis, files = _run_analysis(args)
     except (io.MissingColumnError, io.EmptySelectionError, io.NotConvergedError,
