@@ -38,6 +38,7 @@ PairCapsphTait::PairCapsphTait(LAMMPS *lmp) : Pair(lmp)
   floor_flag = 0;
   wall_floor = 1;
   boundary = BOUNDARY_MIRROR;
+  delta = 0.0;
   solid = typeset = nullptr;
   rho0 = soundspeed = B = nullptr;
   alpha = beta = nullptr;
@@ -111,7 +112,8 @@ void PairCapsphTait::apply_solid_spec()
 
 /* ----------------------------------------------------------------------
    pair_style sph/tait <kernel> <h> [floor yes|no] [support s] [solid types]
-                                    [boundary mirror|fixed] [wallfloor yes|no]
+                                    [boundary mirror|mirror/momentum|fixed] [wallfloor yes|no]
+                                    [delta d]
 ------------------------------------------------------------------------- */
 
 void PairCapsphTait::settings(int narg, char **arg)
@@ -125,6 +127,7 @@ void PairCapsphTait::settings(int narg, char **arg)
   support = default_support_of(kernel);
   floor_flag = 0;
   boundary = BOUNDARY_MIRROR;
+  delta = 0.0;
 
   solid_spec.clear();
   solid_types_restart.clear();
@@ -153,8 +156,14 @@ void PairCapsphTait::settings(int narg, char **arg)
       wall_floor = CapsphUtil::parse_bool(FLERR, cmd, "wallfloor", arg[iarg + 1], error);
     } else if (strcmp(arg[iarg], "boundary") == 0) {
       if (strcmp(arg[iarg + 1], "mirror") == 0) boundary = BOUNDARY_MIRROR;
+      else if (strcmp(arg[iarg + 1], "mirror/momentum") == 0) boundary = BOUNDARY_MIRROR_MOMENTUM;
       else if (strcmp(arg[iarg + 1], "fixed") == 0) boundary = BOUNDARY_FIXED;
-      else error->all(FLERR, "pair_style sph/tait: boundary must be mirror or fixed, got '{}'", arg[iarg + 1]);
+      else error->all(FLERR, "pair_style sph/tait: boundary must be mirror, mirror/momentum or fixed, got '{}'", arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "delta") == 0) {
+      delta = CapsphUtil::nonneg(FLERR, cmd, "density diffusion delta", arg[iarg + 1], lmp, error);
+      if (delta > 1.0)
+        error->all(FLERR, "pair_style sph/tait: delta = {} is far above the usual 0.1 (Molteni & "
+                   "Colagrossi 2009); use 0 <= delta <= 1", delta);
     } else {
       error->all(FLERR, "pair_style sph/tait: unknown keyword '{}'", arg[iarg]);
     }
@@ -316,7 +325,14 @@ template <class K> void PairCapsphTait::eval()
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int mirror = (boundary == BOUNDARY_MIRROR);
+  const int mirror = (boundary != BOUNDARY_FIXED);
+  // Energy consistency of the mirror: a solid neighbour j that carries P_i in the momentum
+  // equation must also count twice in i's continuity (as a mirror image of i would), or the
+  // work of the pressure force, 2 m_i m_j P_i/rho_i^2 v_i.gradW, exceeds the change of internal
+  // energy, m_i m_j P_i/rho_i^2 v_i.gradW, and the wall pumps energy into the liquid
+  // (docs/pair_sph_tait.md, docs/tube.md).
+  const double wall_share = (boundary == BOUNDARY_MIRROR) ? 2.0 : 1.0;
+  const double ddiff = 2.0 * delta * h;    // delta-SPH prefactor 2 delta h (x c_ij below)
 
   const double ihsq = 1.0 / (h * h);
   const double norm = K::sigma(domain->dimension) / pow(h, domain->dimension);    // sigma_d / h^d
@@ -392,8 +408,18 @@ template <class K> void PairCapsphTait::eval()
       fxi += delx * fpair;
       fyi += dely * fpair;
       fzi += delz * fpair;
-      // continuity, Eq. 3.15
-      drhoi += mj * vdotr * fw;
+      // continuity, Eq. 3.15 (the solid's share counted twice with the mirror, above)
+      const double si = (jsolid && !isolid) ? wall_share : 1.0;
+      const double sj = (isolid && !jsolid) ? wall_share : 1.0;
+      drhoi += si * mj * vdotr * fw;
+      // density diffusion, Molteni & Colagrossi (2009), liquid-liquid pairs:
+      // drho_i/dt += 2 delta h c_ij sum_j (rho_j - rho_i) (r_ji . grad_i W_ij)/(r^2 + 0.01 h^2) m_j/rho_j,
+      // r_ji . grad_i W_ij = -fw r^2
+      double dflux = 0.0;
+      if (delta > 0.0 && !isolid && !jsolid)
+        dflux = ddiff * 0.5 * (soundspeed[itype] + soundspeed[jtype]) * (rho[j] - rhoi) * (-fw * rsq) /
+            (rsq + eps_h2);
+      drhoi += dflux * mj / rho[j];
 
       // XSPH sum, Eq. 3.20 in the standard form (v_j - v_i), liquid pairs only
       double wx = 0.0;
@@ -408,7 +434,7 @@ template <class K> void PairCapsphTait::eval()
         f[j][0] -= delx * fpair;
         f[j][1] -= dely * fpair;
         f[j][2] -= delz * fpair;
-        drho[j] += mi * vdotr * fw;
+        drho[j] += sj * mi * vdotr * fw - dflux * mi / rhoi;
         if (wx != 0.0) {
           xsph[j][0] += mi * wx * dvx;
           xsph[j][1] += mi * wx * dvy;
@@ -484,6 +510,7 @@ void PairCapsphTait::write_restart_settings(FILE *fp)
   fwrite(&floor_flag, sizeof(int), 1, fp);
   fwrite(&boundary, sizeof(int), 1, fp);
   fwrite(&wall_floor, sizeof(int), 1, fp);
+  fwrite(&delta, sizeof(double), 1, fp);
   // the solid types are a setting: pair_style hybrid stores only its sub-styles' settings
   fwrite(&atom->ntypes, sizeof(int), 1, fp);
   for (int i = 1; i <= atom->ntypes; i++) {
@@ -501,6 +528,7 @@ void PairCapsphTait::read_restart_settings(FILE *fp)
   CapsphUtil::read_values(fp, &floor_flag, 1, me, world, error);
   CapsphUtil::read_values(fp, &boundary, 1, me, world, error);
   CapsphUtil::read_values(fp, &wall_floor, 1, me, world, error);
+  CapsphUtil::read_values(fp, &delta, 1, me, world, error);
   int n = 0;
   CapsphUtil::read_values(fp, &n, 1, me, world, error);
   solid_spec.clear();

@@ -33,7 +33,10 @@ class PairCapsphTait : public Pair {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
-  enum { BOUNDARY_MIRROR = 0, BOUNDARY_FIXED = 1 };
+  // mirror: P_j := P_i in the momentum equation and the solid's share of the liquid's
+  // continuity counted twice (energy-consistent); mirror/momentum: the mirror in the momentum
+  // equation only (before 2026-12; it pumps energy into near-wall liquid, docs/tube.md)
+  enum { BOUNDARY_MIRROR = 0, BOUNDARY_FIXED = 1, BOUNDARY_MIRROR_MOMENTUM = 2 };
 
  protected:
   int kernel;           // CapsphKernel::Kind
@@ -42,6 +45,7 @@ class PairCapsphTait : public Pair {
   int floor_flag;       // Eq. 6.1: rho* = max(rho, rho0) in the EOS
   int boundary;         // pressure of solid neighbours: mirror (P_j = P_i) or fixed (own rho)
   int wall_floor;       // liquid-solid pairs: pressure floored at 0 (walls never pull)
+  double delta;         // density diffusion (Molteni & Colagrossi 2009), liquid-liquid pairs
   int *solid;           // per type: 1 if solid (wall / substrate)
   int *typeset;         // per type: 1 once rho0 and c are given
   double *rho0, *soundspeed, *B;    // per type, B = c^2 rho0 / 7 (Eq. 3.16)

@@ -64,8 +64,13 @@ def pairs(x, box):
 
 
 def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim=2, boundary="mirror",
-         wall_floor=True):
-    """sph/tait: forces, drho and virial.  coeff[(ti,tj)] = (rho0, c, alpha, beta) or None."""
+         wall_floor=True, delta=0.0):
+    """sph/tait: forces, drho and virial.  coeff[(ti,tj)] = (rho0, c, alpha, beta) or None.
+
+    boundary "mirror": a solid neighbour carries the liquid's pressure and counts twice in the
+    liquid's continuity (energy-consistent); "mirror/momentum": the pressure mirror alone;
+    "fixed": the solid's own pressure.  delta: Molteni-Colagrossi density diffusion between
+    liquid particles."""
     n = len(x)
     f = np.zeros((n, 3))
     drho = np.zeros(n)
@@ -102,7 +107,7 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
         pa, pb = pfac(a), pfac(b)
         sa, sb = types[a] in solid, types[b] in solid
         if sa != sb:
-            if boundary == "mirror":
+            if boundary in ("mirror", "mirror/momentum"):
                 if sb:
                     pb = pa
                 else:
@@ -120,8 +125,16 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
         fpair = -ma * mb * (pa + pb + pi) * fw
         f[a] += fpair * d[p]
         f[b] -= fpair * d[p]
-        drho[a] += mb * vdotr * fw
-        drho[b] += ma * vdotr * fw
+        share_a = 2.0 if (boundary == "mirror" and sb and not sa) else 1.0
+        share_b = 2.0 if (boundary == "mirror" and sa and not sb) else 1.0
+        drho[a] += share_a * mb * vdotr * fw
+        drho[b] += share_b * ma * vdotr * fw
+        if delta and not sa and not sb:
+            # psi_ab = 2 (rho_b - rho_a) r_ba . grad_a W / (r^2 + 0.01 h^2), grad_a W = fw d
+            cab = 0.5 * (csound[types[a]] + csound[types[b]])
+            psi = 2.0 * (rho[b] - rho[a]) * (-(d[p] @ d[p]) * fw) / (r[p] ** 2 + 0.01 * h * h)
+            drho[a] += delta * h * cab * psi * mb / rho[b]
+            drho[b] -= delta * h * cab * psi * ma / rho[a]
         vir += fpair * np.array([d[p, 0] ** 2, d[p, 1] ** 2, d[p, 2] ** 2,
                                  d[p, 0] * d[p, 1], d[p, 0] * d[p, 2], d[p, 1] * d[p, 2]])
     return f, drho, vir
@@ -182,22 +195,62 @@ def wall(x, types, mass, box, coeff):
     return f, e, vir
 
 
-def ivf(x, v, types, box, coeff, dim=2):
-    """sph/ivf: coeff[(ti,tj)] = (L0, eta*).  F_i = -(S/(L0/2)) eta* (v_i - v_j), r <= L0."""
+def ivf_ideal_weight(f, d, dim=2):
+    """The weight sum of a liquid particle at d L0 over a flat square lattice (spacing L0),
+    by brute force over a large patch of the half-space (independent of the plugin's loop)."""
+    k = np.arange(-8, 9)
+    m = np.arange(0, 8)
+    if dim == 2:
+        n1, mm = np.meshgrid(k, m, indexing="ij")
+        r = np.sqrt(n1 ** 2 + (d + mm) ** 2)
+    else:
+        n1, n2, mm = np.meshgrid(k, k, m, indexing="ij")
+        r = np.sqrt(n1 ** 2 + n2 ** 2 + (d + mm) ** 2)
+    q = r / f
+    return float(np.where(q < 1, (1 - q) ** 4 * (1 + 4 * q), 0.0).sum())
+
+
+def ivf(x, v, types, box, coeff, dim=2, solid=()):
+    """sph/ivf: coeff[(ti,tj)] = (L0, eta*) for Eq. 3.30 (F_i = -(S/(L0/2)) eta* dv, r <= L0), or
+    (L0, eta*, f, d, tangential) for the smooth weight w = (1-q)^4 (1+4q), q = r/(f L0),
+    normalised by max(s_liquid, s_ideal(d)); tangential: dv minus its part along r."""
     n = len(x)
     f = np.zeros((n, 3))
     vir = np.zeros(6)
     i, j, d = pairs(x, box)
     r = np.linalg.norm(d, axis=1)
+
+    def weight(p, cf):
+        q = r[p] / (cf[2] * cf[0])
+        return (1 - q) ** 4 * (1 + 4 * q) if q < 1 else 0.0
+    wsum = np.zeros(n)
+    for p in range(len(i)):
+        a, b = i[p], j[p]
+        cf = coeff.get((min(types[a], types[b]), max(types[a], types[b])))
+        if cf is not None and len(cf) > 2:
+            wsum[b if types[a] in solid else a] += weight(p, cf)
     for p in range(len(i)):
         a, b = i[p], j[p]
         key = (min(types[a], types[b]), max(types[a], types[b]))
         cf = coeff.get(key)
-        if cf is None or r[p] > cf[0]:
+        if cf is None:
             continue
-        L0, es = cf
+        L0, es = cf[0], cf[1]
         S = L0 if dim == 2 else L0 * L0
-        fv = -S * es / (0.5 * L0) * (v[a] - v[b])
+        dv = v[a] - v[b]
+        if len(cf) > 2:
+            if r[p] >= cf[2] * L0:
+                continue
+            liquid = b if types[a] in solid else a
+            g = weight(p, cf) / max(wsum[liquid], ivf_ideal_weight(cf[2], cf[3], dim))
+            if cf[4]:
+                e = d[p] / r[p]
+                dv = dv - (dv @ e) * e
+        else:
+            if r[p] > L0:
+                continue
+            g = 1.0
+        fv = -S * es / (0.5 * L0) * g * dv
         f[a] += fv
         f[b] -= fv
         dd = d[p]

@@ -17,13 +17,15 @@ IPF = dict(a11=5.4e-4, a12=5.7e-4, a13=3.0e-4)
 WALL = dict(K=1.0, b=1.0, hw=0.5 * L0)
 IVF = dict(e12=0.003, eta13=0.04, ls13=1.0e-5)
 ALL = ["2 2 none", "2 3 none", "3 3 none"]
+# sph/tait keywords of the named variants (tait_<kernel>_<floor>_<variant>)
+TAIT_EXTRA = {"delta": "delta 0.1", "momentum": "boundary mirror/momentum", "fixed": "boundary fixed"}
 
 
 def styles_text(name):
     """(pair_style line, pair_coeff lines) for one style set."""
     if name.startswith("tait"):
-        _, kernel, floor = name.split("_")
-        ps = f"sph/tait {kernel} {H} floor {floor} solid 2*3"
+        _, kernel, floor, *extra = name.split("_")
+        ps = f"sph/tait {kernel} {H} floor {floor} solid 2*3 " + TAIT_EXTRA.get("_".join(extra), "")
         pc = [f"1 1 {RHO0} {C} {ALPHA} beta {BETA}", f"1 2 {RHO0} {C} 0.2", f"1 3 {RHO0} {C} 0.0"] + ALL
     elif name.startswith("ipf"):
         Cc = 0.0 if name == "ipf_C0" else 0.1
@@ -37,6 +39,13 @@ def styles_text(name):
         ps = "sph/ivf"
         pc = ["1 1 none", f"1 2 {L0 * 1.2} etastar {IVF['e12']}",
               f"1 3 {L0 * 1.2} eta {IVF['eta13']} slip {IVF['ls13']}"] + ALL
+    elif name == "ivf_smooth":
+        # the smooth weight needs sph/tait's solid types: a tait with no active pair supplies them
+        ps = f"hybrid/overlay sph/tait wendland2 {H} solid 2*3 sph/ivf"
+        pc = ["* * sph/tait none", "1 1 sph/ivf none",
+              f"1 2 sph/ivf {L0} etastar {IVF['e12']} smooth 2.5 contact 1.5 tangential yes",
+              f"1 3 sph/ivf {L0} etastar {IVF['e12']} smooth 2.0 contact 1.0"] + [
+              c.replace(" none", " sph/ivf none") for c in ALL]
     else:
         raise ValueError(name)
     return ps, pc
@@ -46,10 +55,12 @@ def reference(name, x, v, rho, types):
     """(forces, drho or None, energy, virial) from the numpy implementation."""
     box = (config.NX * L0, config.NY * L0)
     if name.startswith("tait"):
-        _, kernel, floor = name.split("_")
+        _, kernel, floor, *extra = name.split("_")
         coeff = {(1, 1): (RHO0, C, ALPHA, BETA), (1, 2): (RHO0, C, 0.2, 0.0), (1, 3): (RHO0, C, 0.0, 0.0)}
+        kw = {"delta": dict(delta=0.1), "momentum": dict(boundary="mirror/momentum"),
+              "fixed": dict(boundary="fixed")}.get("_".join(extra), {})
         f, drho, vir = ref.tait(x, v, rho, types, config.M, box, kernel, H, coeff, solid=(2, 3),
-                                floor=(floor == "yes"))
+                                floor=(floor == "yes"), **kw)
         return f, drho, 0.0, vir
     if name.startswith("ipf"):
         Cc = 0.0 if name == "ipf_C0" else 0.1
@@ -60,6 +71,10 @@ def reference(name, x, v, rho, types):
         coeff = {(1, 2): (WALL["K"], WALL["b"], WALL["hw"]), (1, 3): (2 * WALL["K"], WALL["b"], WALL["hw"])}
         f, e, vir = ref.wall(x, types, config.M, box, coeff)
         return f, None, e, vir
+    if name == "ivf_smooth":
+        coeff = {(1, 2): (L0, IVF["e12"], 2.5, 1.5, True), (1, 3): (L0, IVF["e12"], 2.0, 1.0, False)}
+        f, vir = ref.ivf(x, v, types, box, coeff, solid=(2, 3))
+        return f, None, 0.0, vir
     if name == "ivf":
         e13 = IVF["eta13"] * 1.2 * L0 / (1.2 * L0 + 2 * IVF["ls13"])
         coeff = {(1, 2): (1.2 * L0, IVF["e12"]), (1, 3): (1.2 * L0, e13)}
@@ -98,7 +113,8 @@ def run_style(d, data, name, newton="on", nprocs=1, stage="direct"):
 
 
 STYLE_NAMES = ["tait_wendland2_no", "tait_gaussian_no", "tait_cubic_yes", "tait_wendland2_yes",
-               "ipf_C0", "ipf_core", "wall", "ivf"]
+               "tait_wendland2_yes_delta", "tait_wendland2_no_momentum", "tait_wendland2_yes_fixed",
+               "ipf_C0", "ipf_core", "wall", "ivf", "ivf_smooth"]
 
 
 @pytest.mark.parametrize("name", STYLE_NAMES)
@@ -120,7 +136,7 @@ def test_style_matches_equations(configuration, name, newton, nprocs):
     assert np.abs(f.sum(axis=0)).max() < 1e-10 * fscale * len(f)
 
 
-@pytest.mark.parametrize("name", ["tait_wendland2_yes", "ipf_core", "wall", "ivf"])
+@pytest.mark.parametrize("name", ["tait_wendland2_yes", "tait_wendland2_yes_delta", "ipf_core", "wall", "ivf"])
 @pytest.mark.parametrize("stage", ["restart", "data"])
 def test_style_survives_restart_and_data_file(configuration, name, stage):
     """Coefficients come back from write_restart and from write_data (pair ij)."""

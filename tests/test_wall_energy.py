@@ -1,0 +1,44 @@
+"""The mirror boundary of sph/tait conserves energy (MODEL.md Eq. 3.15-3.16 with solids in the
+sums; docs/tube.md "The liquid's noise"): with the solid's share of the liquid's continuity
+counted twice, the work of the mirrored pressure force equals the change of internal energy,
+and the total energy of a liquid column in a closed tube can only fall (the artificial
+viscosity dissipates).  The mirror in the momentum equation alone (`boundary mirror/momentum`,
+the model before 2026-12) pumps energy into the near-wall liquid: the same run gains energy.
+Measured on this scene (2 ms, 2500 steps): mirror, sum of the rises of E between thermo
+outputs 0 (E falls by 9.6e-6 J/m); mirror/momentum, rises summing to 1.2e-4 J/m, kinetic
+energy 1500x larger at the end."""
+import os
+
+import numpy as np
+import pytest
+
+from lmp_run import run_lmp, thermo_table
+
+DECK = os.path.join(os.path.dirname(__file__), "decks", "wall_energy.lmp")
+
+
+def energy_series(boundary):
+    th = thermo_table(run_lmp(DECK, {"boundary": boundary}))
+    return np.array(th["v_etot"]), np.array(th["c_ke"])
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return {b: energy_series(b) for b in ("mirror", "mirror/momentum")}
+
+
+def test_mirror_boundary_only_dissipates(runs):
+    e, ke = runs["mirror"]
+    rises = np.clip(np.diff(e), 0, None).sum()
+    drop = e[0] - e[-1]
+    assert drop > 0
+    # round-off and the integrator's O(dt^2) error: rises below 1% of what the AV dissipated
+    assert rises < 0.01 * drop, (rises, drop)
+
+
+def test_momentum_only_mirror_pumps_energy(runs):
+    """The same scene with the non-conservative mirror gains energy: the test above can fail."""
+    e_new, ke_new = runs["mirror"]
+    e_old, ke_old = runs["mirror/momentum"]
+    assert np.clip(np.diff(e_old), 0, None).sum() > 10 * max(e_new[0] - e_new[-1], 0)
+    assert ke_old[-1] > 50 * ke_new[-1]
