@@ -1,7 +1,7 @@
 """capsph accuracy vs cost: what each numerical knob buys and what it costs.
 
 The measure is the surface tension of a periodic slab (inputs/slab.in, Kirkwood-Buff,
-pylib/slab.py): it carries the whole liquid model (SPH pressure, artificial viscosity,
+pylib/measure/slab.py): it carries the whole liquid model (SPH pressure, artificial viscosity,
 IPF cohesion, XSPH, EOS) and converges in 2 ms of physical time, so each setting is a
 short run.  Every setting runs the same slab (1.5 mm x 1.2 mm of liquid, 2 ms) and is
 compared with the finest one (L0 = 2.5e-5 m, Wendland C2, c = 42 m/s, dt = 0.9 x the
@@ -71,7 +71,7 @@ def run_setting(name, variables, out, smoke):
     with open(os.path.join(run_dir, "lammps_output.txt"), "w") as fh:
         fh.write(text)
     neigh = re.findall(r"Ave neighs/atom = ([0-9.eE+-]+)", text)
-    from pylib.slab import SlabTension
+    from pylib.measure import SlabTension
     s = SlabTension(run_dir).run().results["summary"]
     wall = float(loop[-1][0])
     # the cost is the CPU time of the loop (wall x the CPU share LAMMPS reports): on a
@@ -83,7 +83,7 @@ def run_setting(name, variables, out, smoke):
 
 
 def pareto_plot(path, rows):
-    from pylib import plots
+    from pylib.report import plots
     fig, ax = plots.figure(size=(5.5, 4.2))
     for r in rows:
         if r.get("error"):

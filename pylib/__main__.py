@@ -1,4 +1,4 @@
-"""``python -m pylib <scene> RUN_DIR``: see :mod:`pylib.cli`."""
+"""``python -m pylib <sub-command> ...``: see :mod:`pylib.cli`."""
 import sys
 
 from .cli import main

@@ -1,0 +1,214 @@
+"""What every capsph measurement shares: an MDAnalysis ``AnalysisBase`` over a capsph dump.
+
+A measurement is built and run like any MDAnalysis analysis; it computes and writes no
+file (:mod:`pylib.report` writes its results)::
+
+    a = SomeAnalysis("runs/tube/tube.dump", ...)     # or a Universe from io.universe
+    a.run(start, stop, step, verbose=True)           # verbose: tqdm progress bar
+    a.results.<key>                                  # numbers; a.results.summary: a dict
+
+:class:`DumpAnalysis` reads ``meta.json`` from the dump's folder (or takes ``meta=``),
+checks that the dump has the columns the measurement needs
+(:class:`pylib.io.MissingColumnError` otherwise), reads only its whole frames (a
+:class:`pylib.io.DumpWarning` names a cut last frame, and ``results.summary`` says so in
+``dump_note``) and hands each frame to the subclass as a :class:`pylib.io.Frame` in
+absolute SI coordinates, after checking that its coordinates are finite.
+
+Each measurement declares its scene name, its options (:meth:`add_arguments`, whose
+``dest`` names are keywords of its constructor) and builds itself from them
+(:meth:`from_args`) or from keywords on a run folder (:meth:`at`); the registry
+:func:`pylib.measure.analyse` needs no command line.
+"""
+from __future__ import annotations
+
+import inspect
+import os
+import warnings
+
+from MDAnalysis.analysis.base import AnalysisBase
+
+from .. import io
+
+_REQUIRED = object()
+
+
+class Measurement:
+    """The face every measurement shows the registry and the command line."""
+
+    scene: str = ""
+    help: str = ""
+
+    @classmethod
+    def add_arguments(cls, parser) -> None:
+        """Add the measurement's own options to an ``argparse`` (sub)parser."""
+
+    @classmethod
+    def parameters(cls) -> list:
+        """The keyword parameters of the constructor (the names options may set)."""
+        sig = inspect.signature(cls.__init__)
+        return [p.name for p in sig.parameters.values()
+                if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD) and p.default is not p.empty]
+
+    @classmethod
+    def source(cls, run_dir: str, dump: str | None = None) -> str:
+        """What the constructor reads: the dump of the run folder (``<scene>.dump``)."""
+        path = dump or os.path.join(run_dir, f"{cls.scene}.dump")
+        if not os.path.exists(path):
+            raise FileNotFoundError(f"{path}: no dump; give it with --dump" if dump is None
+                                    else f"{path}: no such dump")
+        return path
+
+    @classmethod
+    def at(cls, run_dir: str, dump: str | None = None, **params):
+        """The measurement on a run folder, with keyword ``params``."""
+        unknown = sorted(set(params) - set(cls.parameters()))
+        if unknown:
+            raise TypeError(f"{cls.scene}: no parameter(s) {', '.join(unknown)}; "
+                            f"known: {', '.join(cls.parameters())}")
+        return cls(cls.source(run_dir, dump), **params)
+
+    @classmethod
+    def params_of(cls, args) -> dict:
+        """The constructor keywords set by parsed options ``args``."""
+        names = set(cls.parameters())
+        return {k: v for k, v in vars(args).items() if k in names}
+
+    @classmethod
+    def from_args(cls, args):
+        """The measurement of parsed command-line ``args`` (``run_dir``, ``dump`` and the
+        options of :meth:`add_arguments`)."""
+        return cls.at(args.run_dir, getattr(args, "dump", None), **cls.params_of(args))
+
+    def not_converged(self) -> str | None:
+        """Why the result is not converged (one line), None if it is or cannot say."""
+        return None
+
+
+class DumpAnalysis(Measurement, AnalysisBase):
+    """Base of the capsph measurements on a dump.
+
+    Subclasses set ``scene``, ``columns`` (extra dump columns read into ``Frame.data``),
+    ``needs_velocity``, implement ``_prepare``/``_analyse(frame)``/``_conclude``."""
+
+    columns: tuple = io.DEFAULT_COLUMNS
+    needs_velocity: bool = False
+
+    def __init__(self, dump, meta: dict | None = None, columns=None, verbose=False, **kwargs):
+        columns = tuple(self.columns if columns is None else columns)
+        if isinstance(dump, (str, os.PathLike)):
+            path = os.fspath(dump)
+            if not os.path.exists(path):
+                raise FileNotFoundError(f"{path}: no such dump")
+            universe = None
+        else:
+            universe, path = dump, dump.trajectory.filename
+        needed = ("id", "type", "x", "y", "z") + columns
+        if self.needs_velocity:
+            needed += ("vx", "vy", "vz")
+        self._head = io.require_columns(path, needed)
+        self.dump_index = io.check_dump(path)
+        if universe is None:
+            universe = io.universe(path, columns)
+        self.dump_path = path
+        self.run_dir = os.path.dirname(os.path.abspath(path))
+        self.meta = dict(io.read_meta(self.run_dir) if meta is None else meta)
+        self.universe = universe
+        self._columns = columns
+        self._times = io.read_times(self.run_dir)
+        super().__init__(universe.trajectory, verbose=verbose, **kwargs)
+
+    # -- meta.json ----------------------------------------------------------------
+    def meta_value(self, key: str, default=_REQUIRED, kind=None):
+        """``meta[key]`` (converted by ``kind``, e.g. float); a clear :class:`KeyError` if
+        absent and no default is given, :class:`pylib.io.DamagedFileError` if ``kind``
+        cannot convert it."""
+        value = self.meta.get(key, default)
+        if value is _REQUIRED:
+            raise KeyError(f"{self.run_dir}/meta.json lacks key {key!r}, which "
+                           f"{type(self).__name__} needs (it has {', '.join(sorted(self.meta))})")
+        if kind is None or value is None:
+            return value
+        try:
+            return kind(value)
+        except (TypeError, ValueError):
+            raise io.DamagedFileError(f"{self.run_dir}/meta.json: {key} = {value!r} is not "
+                                      f"a {getattr(kind, '__name__', kind)}") from None
+
+    def meta_types(self, key: str, default=_REQUIRED) -> list:
+        """A list of particle types from meta.json (``liquid_types`` ...)."""
+        value = self.meta_value(key, default)
+        try:
+            return [int(t) for t in value]
+        except (TypeError, ValueError):
+            raise io.DamagedFileError(f"{self.run_dir}/meta.json: {key} = {value!r} is not "
+                                      "a list of particle types") from None
+
+    @property
+    def L0(self) -> float:
+        return self.meta_value("L0", kind=float)
+
+    @property
+    def liquid_types(self) -> list:
+        return self.meta_types("liquid_types")
+
+    @property
+    def solid_types(self) -> list:
+        return self.meta_types("solid_types", [])
+
+    # -- frames -------------------------------------------------------------------
+    def frame_at(self, index: int) -> io.Frame:
+        """Frame ``index`` of the dump (0-based, negative from the last whole frame),
+        independent of :meth:`run`."""
+        index = range(self.dump_index.n_frames)[index]
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message="Reader has no dt information")
+            ts = self._trajectory[index]
+        fr = io.frame(self.universe, ts, self._head["lo"], self.meta.get("dt"), self._times)
+        return io.check_finite(fr, self.dump_path, index)
+
+    def liquid(self, frame: io.Frame) -> io.Frame:
+        """The liquid particles of ``frame``; :class:`EmptySelectionError` if none."""
+        liq = frame.of_types(self.liquid_types)
+        if len(liq.ids) == 0:
+            raise io.EmptySelectionError(
+                f"{self.dump_path} step {frame.step}: no particle of liquid types "
+                f"{self.liquid_types} (types present: {sorted(set(frame.types.tolist()))})")
+        return liq
+
+    def _single_frame(self):
+        missing = [c for c in self._columns if c not in self._ts.data]
+        if missing:
+            raise io.MissingColumnError(f"{self.dump_path}: the universe was built without "
+                                        f"column(s) {missing}; use pylib.io.universe(path, columns)")
+        fr = io.frame(self.universe, self._ts, self._head["lo"], self.meta.get("dt"), self._times)
+        self._analyse(io.check_finite(fr, self.dump_path, self._ts.frame))
+
+    def _analyse(self, frame: io.Frame):
+        raise NotImplementedError
+
+    def run(self, start=None, stop=None, step=None, **kwargs):
+        """Run over the whole frames ``start:stop:step`` (a cut last frame is left out)."""
+        start, stop, step = slice(start, stop, step).indices(self.dump_index.n_frames)
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message="Reader has no dt information")
+            try:
+                super().run(start, stop, step, **kwargs)
+            except (ValueError, IndexError, EOFError) as exc:
+                if not _from_reader(exc):
+                    raise
+                raise io.DamagedFileError(f"{self.dump_path}: unreadable frame after frame "
+                                          f"{self._ts.frame} ({exc})") from None
+        note = self.dump_index.note
+        if note and isinstance(self.results.get("summary"), dict):
+            self.results.summary["dump_note"] = note
+        return self
+
+
+def _from_reader(exc) -> bool:
+    """True if ``exc`` was raised inside the MDAnalysis dump reader."""
+    tb = exc.__traceback__
+    while tb is not None:
+        if "MDAnalysis/coordinates" in tb.tb_frame.f_code.co_filename:
+            return True
+        tb = tb.tb_next
+    return False

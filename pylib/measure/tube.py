@@ -1,0 +1,232 @@
+"""Dynamic contact angle in the capillary tube (thesis Chapter 5, Figs. 5.1-5.12).
+
+Per frame :class:`TubeMeniscus`
+
+1. takes the liquid column (largest connected piece) and, for each x-column bin of width
+   ``bin_width`` (default L0) between the inner wall surfaces minus ``skip_layers`` L0 on
+   each side (Sec. 5.1: "the first three layers of liquid particles adjacent to the solid
+   wall are neglected"), its highest particle: the meniscus;
+2. fits a circle to those points (a polynomial y(x) of degree ``poly_deg`` is the
+   fallback, and is always reported as ``theta_*_poly``). The particle centres lie half a
+   spacing inside the free surface, so the fitted radius is corrected by L0 / 2 toward
+   the liquid (``radius_offset``);
+3. the contact angle on each wall is the angle between the tangent to the meniscus at the
+   wall and the wall, inside the liquid (Fig. 5.1): 90 deg for a flat meniscus, below 90
+   for a wetting one (for which cos(theta) = W / 2R);
+4. the contact-line height is the height of that surface circle at the walls (of the
+   polynomial plus ``height_offset`` = L0 / 2 when it is the fallback).
+
+After the frame loop the contact-line speed ``v_t`` is the time derivative of the mean
+contact-line height, from a local straight-line fit over ``window`` frames
+(:func:`contact_line_speed`), and ``Ca = eta |v_t| / gamma`` with meta ``eta`` and ``gamma``
+(Sec. 5.1: "Ca is only controlled by the triple-line region velocity, v_t").
+
+:func:`dynamic_angle_histogram` makes the smoothed density histogram of (log10 Ca,
+|cos th_d - cos th_s|) with the power-law fit (Eq. 2.9, Figs. 5.4, 5.7); :mod:`pylib.report.tube`
+draws it and the velocity field (Fig. 5.12).
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from .. import io
+from ..core import fit as fitting
+from ..core import geometry
+from ..core.stats import smoothed_histogram
+from .base import DumpAnalysis
+
+_KEYS = ("time", "step", "theta_left", "theta_right", "theta_mean", "theta_left_poly",
+         "theta_right_poly", "method", "R", "h_left", "h_right", "h_cl", "substrate_y",
+         "n_points", "rms")
+
+
+def contact_line_speed(t, h, window: int = 5) -> np.ndarray:
+    """dh/dt from a straight-line fit over ``window`` consecutive frames centred on each
+    frame (fewer at the ends); works for uneven frame times. ``window`` = 2 gives the plain
+    finite difference."""
+    t = np.asarray(t, dtype=float)
+    h = np.asarray(h, dtype=float)
+    n = len(t)
+    out = np.full(n, np.nan)
+    half = max(window // 2, 1)
+    for i in range(n):
+        sl = slice(max(0, i - half), min(n, i + half + 1))
+        tt, hh = t[sl], h[sl]
+        ok = np.isfinite(tt) & np.isfinite(hh)
+        if ok.sum() >= 2 and np.ptp(tt[ok]) > 0:
+            out[i] = np.polyfit(tt[ok], hh[ok], 1)[0]
+    return out
+
+
+def meniscus_points(liquid_xy, x_left: float, x_right: float, L0: float, skip_layers: float = 3,
+                    bin_width=None) -> np.ndarray:
+    """Indices of the highest liquid particle in each column bin, ``skip_layers`` L0 from the walls."""
+    lo, hi = x_left + skip_layers * L0, x_right - skip_layers * L0
+    if hi <= lo:
+        raise ValueError(f"the tube ({x_right - x_left:.3g} m) is narrower than 2 x {skip_layers} layers")
+    return geometry.topmost_per_column(liquid_xy, lo, hi, bin_width or L0)
+
+
+def meniscus_angles(points, x_left: float, x_right: float, L0: float, poly_deg: int = 2,
+                    radius_offset=None, height_offset=None) -> dict:
+    """Contact angles (deg) and contact-line heights of a meniscus (points: (n, 2), liquid below).
+
+    The circle through the particle centres is moved ``radius_offset`` (default L0/2) along
+    its normal, away from the liquid, to the free surface; the angles and the heights at the
+    walls are those of that surface circle. The polynomial fallback shifts the heights up by
+    ``height_offset`` (default L0/2)."""
+    p = np.asarray(points, dtype=float)[:, :2]
+    if len(p) < max(5, poly_deg + 2):
+        raise io.EmptySelectionError(f"{len(p)} meniscus points; the fits need at least {max(5, poly_deg + 2)}")
+    dr = 0.5 * L0 if radius_offset is None else radius_offset
+    dh = 0.5 * L0 if height_offset is None else height_offset
+    walls = {"left": geometry.Wall("x", x_left, +1, -1), "right": geometry.Wall("x", x_right, -1, -1)}
+    ends = {"left": p[np.argmin(p[:, 0])], "right": p[np.argmax(p[:, 0])]}
+    out = {"n_points": len(p)}
+    poly = geometry.fit_polynomial(p[:, 0], p[:, 1], poly_deg)
+    for side, wall in walls.items():
+        out[f"theta_{side}_poly"] = geometry.polynomial_wall_angle(poly, wall)
+    method = "circle"
+    try:
+        centres = geometry.fit_circle(p)                # through the particle centres
+        order = np.argsort(p[:, 0])
+        liquid_outside = centres.yc > np.interp(centres.xc, p[order, 0], p[order, 1])  # concave
+        surface = dataclasses.replace(centres, R=centres.R - dr if liquid_outside else centres.R + dr)
+        for side, wall in walls.items():
+            hit = geometry.circle_wall_intersection(surface, wall, ends[side])
+            if hit is None:
+                raise ValueError("the fitted circle misses a wall")
+            out[f"theta_{side}"] = geometry.circle_wall_angle(surface, wall, ends[side])
+            out[f"h_{side}"] = float(hit[1])
+        out["R"], out["rms"] = surface.R, centres.rms
+    except (ValueError, np.linalg.LinAlgError, TypeError):
+        method = "poly"
+        for side, wall in walls.items():
+            out[f"theta_{side}"] = out[f"theta_{side}_poly"]
+            out[f"h_{side}"] = float(poly(wall.pos)) + dh
+        out["R"], out["rms"] = float("nan"), poly.rms
+    out["method"] = method
+    out["theta_mean"] = 0.5 * (out["theta_left"] + out["theta_right"])
+    out["h_cl"] = 0.5 * (out["h_left"] + out["h_right"])
+    return out
+
+
+class TubeMeniscus(DumpAnalysis):
+    """Meniscus, dynamic contact angles, contact-line speed and Ca per frame in the tube.
+
+    meta.json keys read: ``L0``, ``liquid_types``, ``x_wall_left``, ``x_wall_right``,
+    ``substrate_type``, ``skip_layers`` (default 3), ``U``, ``direction``, ``eta`` and
+    ``gamma`` (for Ca; null gives NaN).
+
+    Parameters: ``theta_s`` (quasi-static angle, deg, from :func:`quasi_static_angle` of a
+    very slow run, or given) enables ``cos_diff``; ``window`` (frames) smooths v_t;
+    ``bin_width``, ``poly_deg``, ``link`` (L0 units, clustering), ``t_start``.
+
+    ``results`` per frame: ``time``, ``step``, ``theta_left``, ``theta_right``,
+    ``theta_mean``, ``theta_left_poly``, ``theta_right_poly``, ``method`` ('circle'/'poly'),
+    ``R``, ``h_left``, ``h_right``, ``h_cl``, ``substrate_y``, ``n_points``, ``rms``,
+    ``v_t``, ``Ca``, ``cos_diff`` (if theta_s), ``cos_diff_sb`` (Seebergh-Berg);
+    ``summary`` (means at t >= t_start, the power-law fits when theta_s is known)."""
+    scene = "tube"
+    help = "capillary tube: dynamic contact angles, v_t, Ca, power-law histogram"
+    needs_velocity = True
+    columns = ()
+
+    def __init__(self, dump, theta_s=None, window: int = 5, bin_width=None, poly_deg: int = 2,
+                 link: float = 1.5, t_start: float = 0.0, meta=None, theta_s_from=None, **kwargs):
+        super().__init__(dump, meta=meta, **kwargs)
+        self.x_left = self.meta_value("x_wall_left", kind=float)
+        self.x_right = self.meta_value("x_wall_right", kind=float)
+        self.skip_layers = self.meta_value("skip_layers", 3, kind=float)
+        self.substrate_type = self.meta.get("substrate_type")
+        self.theta_s_source = None
+        if theta_s is None and theta_s_from:
+            self.theta_s_source = dict(quasi_static_angle(self.source(theta_s_from), t_start=t_start),
+                                       run_dir=theta_s_from)
+            theta_s = self.theta_s_source["theta_mean"]
+        self.theta_s, self.window, self.bin_width = theta_s, window, bin_width
+        self.poly_deg, self.link, self.t_start = poly_deg, link, t_start
+
+    @classmethod
+    def add_arguments(cls, p):
+        p.add_argument("--t-start", type=float, default=0.0, help="leave out frames before this time (s)")
+        p.add_argument("--theta-s", type=float, help="quasi-static angle, deg")
+        p.add_argument("--theta-s-from", metavar="SLOW_RUN_DIR",
+                       help="take the quasi-static angle from a very slow run")
+        p.add_argument("--window", type=int, default=5, help="frames of the v_t smoothing")
+
+    def _prepare(self):
+        self._rows = {k: [] for k in _KEYS}
+
+    def _analyse(self, frame):
+        liq = self.liquid(frame)
+        col = liq.select(geometry.largest_cluster(liq.x, self.link * self.L0))
+        xy = col.x[:, :2]
+        idx = meniscus_points(xy, self.x_left, self.x_right, self.L0, self.skip_layers, self.bin_width)
+        a = meniscus_angles(xy[idx], self.x_left, self.x_right, self.L0, self.poly_deg)
+        sub = frame.types == self.substrate_type if self.substrate_type is not None else None
+        a.update(time=frame.time, step=frame.step,
+                 substrate_y=float(frame.x[sub, 1].mean()) if sub is not None and sub.any() else float("nan"))
+        for k in _KEYS:
+            self._rows[k].append(a[k])
+
+    def _conclude(self):
+        r = self.results
+        for k, v in self._rows.items():
+            r[k] = np.asarray(v) if k == "method" else np.asarray(v, dtype=float)
+        r.v_t = contact_line_speed(r.time, r.h_cl, self.window)
+        eta, gamma = self.meta.get("eta"), self.meta.get("gamma")
+        r.Ca = eta * np.abs(r.v_t) / gamma if eta and gamma else np.full_like(r.v_t, np.nan)
+        sel = r.time >= self.t_start
+        s = {"direction": self.meta.get("direction"), "U": self.meta.get("U"), "eta": eta,
+             "gamma": gamma, "theta_s": self.theta_s, "n_frames": int(sel.sum()),
+             "t_start": self.t_start, "window": self.window,
+             "n_poly_fallback": int((r.method[sel] == "poly").sum())}
+        for k in ("theta_left", "theta_right", "theta_mean", "v_t", "Ca"):
+            v = r[k][sel]
+            v = v[np.isfinite(v)]
+            s[k] = float(v.mean()) if len(v) else float("nan")
+            s[f"{k}_std"] = float(v.std(ddof=1)) if len(v) > 1 else float("nan")
+            s[f"{k}_err"] = s[f"{k}_std"] / math.sqrt(len(v)) if len(v) > 1 else float("nan")
+        if not (eta and gamma):
+            s["note"] = "meta.json eta or gamma is null: Ca is NaN (run the calibrations first)"
+        if self.theta_s is not None:
+            r.cos_diff = fitting.cos_difference(r.theta_mean, self.theta_s)
+            r.cos_diff_sb = fitting.cos_difference(r.theta_mean, self.theta_s, "seebergh_berg")
+            for form in ("eq2.9", "seebergh_berg"):
+                ok = sel & np.isfinite(r.Ca) & (r.Ca > 0)
+                try:
+                    s[f"fit_{form}"] = fitting.fit_dynamic_angle(r.Ca[ok], r.theta_mean[ok],
+                                                                 self.theta_s, form).as_dict()
+                except (ValueError, np.linalg.LinAlgError):
+                    s[f"fit_{form}"] = None
+        r.summary = s
+
+    def table(self) -> dict:
+        """The per-frame columns (as written to tube_meniscus.csv)."""
+        keys = list(_KEYS) + ["v_t", "Ca"] + (["cos_diff", "cos_diff_sb"] if self.theta_s is not None else [])
+        return {k: self.results[k] for k in keys}
+
+
+def quasi_static_angle(dump, t_start: float = 0.0, **kwargs) -> dict:
+    """The quasi-static angle from a very slow run (Sec. 5.3: 2e-5 mm/s): the time-averaged
+    ``theta_mean`` (and left/right) of :class:`TubeMeniscus` over frames at t >= t_start."""
+    s = TubeMeniscus(dump, t_start=t_start, **kwargs).run().results.summary
+    return {k: s[k] for k in ("theta_mean", "theta_mean_err", "theta_left", "theta_right", "n_frames")}
+
+
+def dynamic_angle_histogram(ca, theta_d, theta_s: float, form: str = "eq2.9", bins=(60, 60),
+                            sigma: float = 1.5):
+    """Smoothed density histogram of (log10 |Ca|, |cos th_d - cos th_s|) (max 1, thesis
+    Figs. 5.4, 5.7) and the power-law fit of Eq. 2.9 (or Seebergh-Berg).
+
+    Returns ``(H, log10_ca_edges, y_edges, fit)``; H[i, j] for Ca bin i, y bin j."""
+    ca = np.abs(np.asarray(ca, dtype=float))
+    y = fitting.cos_difference(theta_d, theta_s, form)
+    ok = np.isfinite(ca) & (ca > 0) & np.isfinite(y)
+    fit = fitting.fit_dynamic_angle(ca[ok], np.asarray(theta_d, dtype=float)[ok], theta_s, form)
+    H, xe, ye = smoothed_histogram(np.log10(ca[ok]), y[ok], bins, sigma)
+    return H, xe, ye, fit

@@ -1,0 +1,41 @@
+"""Files and summary line of :class:`pylib.measure.sessile.SessileContactAngle`."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..io import write_csv, write_json
+from . import plots
+
+
+def write(a, outdir: str) -> dict:
+    """sessile_angles.csv, sessile_summary.json, sessile_angles.png, sessile_fit.png."""
+    res = a.results
+    files = {"angles": write_csv(f"{outdir}/sessile_angles.csv", {k: res[k] for k in a.series}),
+             "summary": write_json(f"{outdir}/sessile_summary.json", res.summary)}
+    files["angles_png"] = plots.series(f"{outdir}/sessile_angles.png", res.time,
+                                       {"circle": res.theta, "left": res.theta_left,
+                                        "right": res.theta_right}, "contact angle [deg]")
+    xy, surf, fit, solid = a.last_fit
+    fig, ax = plots.figure(size=(6.0, 4.0))
+    if solid is not None:
+        plots.particles(ax, solid, s=1.0, color="0.3")
+    plots.particles(ax, xy, s=1.0, color="tab:blue")
+    ax.plot(surf[:, 0] * plots.MM, surf[:, 1] * plots.MM, "r.", ms=3, label="fitted surface")
+    phi = np.linspace(0, 2 * math.pi, 400)
+    cx, cy = fit.xc + fit.R * np.cos(phi), fit.yc + fit.R * np.sin(phi)
+    keep = cy >= a.plate_top
+    ax.plot(cx[keep] * plots.MM, cy[keep] * plots.MM, "k.", ms=1,
+            label=f"circle, theta = {res.theta[-1]:.1f} deg")
+    ax.axhline(a.plate_top * plots.MM, color="k", lw=0.8)
+    ax.legend(fontsize=8)
+    files["fit_png"] = plots.save(fig, f"{outdir}/sessile_fit.png")
+    return files
+
+
+def summary_line(a) -> str:
+    s = a.results.summary
+    return (f"sessile: theta = {s['theta']:.2f} +- {s['theta_err']:.2g} deg (left "
+            f"{s['theta_left']:.2f}, right {s['theta_right']:.2f}, diff {s['theta_diff']:.2g}) "
+            f"over {s['n_frames']} frames" + ("" if s["converged"] else " (NOT converged)"))

@@ -1,0 +1,114 @@
+"""The table and plots of a set of bridge runs (thesis Figs. 6.6, 6.7).
+
+For every run folder under a root (``<root>/**/<mode>_U<U>_floor<floor>/`` as
+inputs/bridge.in and the bridge sweeps lay them out, each analysed by
+``python -m pylib bridge``), one row from meta.json and ``analysis/bridge_summary.json``:
+U, mode, alpha2top, alpha2bot (and the contact angles they give, from the calibration
+table), the rupture mode at the 3 mm gap and at the end, rupture time and gap, omega (top,
+bottom, satellites), the satellite sizes.  Writes ``bridge_table.csv`` / ``.json`` and
+``bridge_rupture_map.png`` (rupture gap against U per wettability, the not-ruptured runs at
+the top of the frame: Fig. 6.6's information) and ``bridge_transfer.png`` (omega against
+theta_bottom per U: Fig. 6.7).
+"""
+from __future__ import annotations
+
+import glob
+import json
+import os
+
+import numpy as np
+
+from .. import io, report
+from ..io import write_csv, write_json
+from ..measure import analyse
+from ..report import plots
+from .calibrate import TABLES, interpolate, read_table
+
+
+def angle_of(alpha2: float) -> float:
+    """The static angle (deg) of alpha2 (J at L0ref) from the sessile calibration table
+    (docs/data/calibration/theta_vs_alpha2.csv), linearly extrapolated past its hydrophilic
+    end as ``python -m pylib calibrate --extrapolate`` does; NaN without the table."""
+    try:
+        t = read_table(os.path.join(TABLES, "theta_vs_alpha2.csv"))
+    except (OSError, ValueError):
+        return float("nan")
+    return interpolate(float(alpha2), t["alpha2"], t["theta"])
+
+
+def bridge_rows(root: str) -> list:
+    rows = []
+    for d in sorted(glob.glob(os.path.join(root, "**", "*_U*_floor*"), recursive=True)):
+        summ = os.path.join(d, "analysis", "bridge_summary.json")
+        if not os.path.isdir(d) or not os.path.exists(os.path.join(d, "bridge.dump")):
+            continue
+        if not os.path.exists(summ):
+            report.write(analyse("bridge", d))
+        s = json.load(open(summ))
+        m = io.read_meta(d)
+        rows.append({"run": os.path.relpath(d, root), "U": m.get("U"), "mode": m.get("mode"),
+                     "floor": m.get("floor"), "alpha2top": m.get("alpha2top"), "alpha2bot": m.get("alpha2bot"),
+                     "theta_top": angle_of(m.get("alpha2top")), "theta_bottom": angle_of(m.get("alpha2bot")),
+                     "mode_at_3mm": s.get("mode_at_gapmode"), "mode_end": s.get("mode"),
+                     "rupture_time": s.get("rupture_time"), "rupture_gap": s.get("rupture_gap"),
+                     "final_gap": s.get("final_gap"), "omega": s.get("omega"),
+                     "omega_bottom": s.get("omega_bottom"), "omega_satellite": s.get("omega_satellite"),
+                     "satellites": ";".join(str(v) for v in s.get("satellite_sizes", []))})
+    return rows
+
+
+def bridge_table(root: str, out: str | None = None) -> dict:
+    rows = bridge_rows(root)
+    if not rows:
+        raise FileNotFoundError(f"{root}: no bridge run folders (<mode>_U<U>_floor<floor>)")
+    out = out or root
+    os.makedirs(out, exist_ok=True)
+    cols = {k: [r[k] for r in rows] for k in rows[0]}
+    files = {"csv": write_csv(os.path.join(out, "bridge_table.csv"), cols),
+             "json": write_json(os.path.join(out, "bridge_table.json"), {"runs": rows})}
+    files["rupture_map"] = plot_rupture_map(os.path.join(out, "bridge_rupture_map.png"), rows)
+    if len({r["alpha2bot"] for r in rows}) > 1 and any(r["alpha2top"] != r["alpha2bot"] for r in rows):
+        files["transfer"] = plot_transfer(os.path.join(out, "bridge_transfer.png"), rows)
+    return files
+
+
+def plot_rupture_map(path: str, rows) -> str:
+    fig, ax = plots.figure(size=(5.5, 4.2))
+    groups = sorted({(r["alpha2top"], r["alpha2bot"]) for r in rows})
+    for k, g in enumerate(groups):
+        sel = sorted((r for r in rows if (r["alpha2top"], r["alpha2bot"]) == g), key=lambda r: r["U"])
+        th = sel[0]["theta_top"]
+        label = (f"theta_s = {th:.0f} deg" if g[0] == g[1] else f"alpha2 {g[0]:g} / {g[1]:g} J")
+        U = [r["U"] * 100 for r in sel]
+        gap = [(r["rupture_gap"] if r["rupture_gap"] is not None else r["final_gap"]) * 1e3 for r in sel]
+        ax.plot(U, gap, "-", color=f"C{k}", lw=0.8)
+        for u, gp, r in zip(U, gap, sel):
+            broken = r["rupture_gap"] is not None
+            ax.plot(u, gp, "o" if broken else "^", color=f"C{k}", mfc=f"C{k}" if broken else "none",
+                    label=label if r is sel[0] else None)
+    ax.axhline(3.0, color="k", ls="--", lw=0.8, label="gap of the thesis's map (3 mm)")
+    ax.set_xlabel("U [cm/s]")
+    ax.set_ylabel("gap at rupture [mm] (open: not ruptured by then)")
+    ax.legend(fontsize=7)
+    return plots.save(fig, path)
+
+
+def plot_transfer(path: str, rows) -> str:
+    fig, ax = plots.figure(size=(5.5, 4.2))
+    for k, U in enumerate(sorted({r["U"] for r in rows})):
+        sel = sorted((r for r in rows if r["U"] == U and r["omega"] is not None), key=lambda r: r["theta_bottom"])
+        ax.plot([r["theta_bottom"] - r["theta_top"] for r in sel], [r["omega"] for r in sel], "o-",
+                color=f"C{k}", label=f"U = {U * 1e3:g} mm/s")
+    ax.axhline(0.5, color="k", ls="--", lw=0.8)
+    ax.set_xlabel("theta_bottom - theta_top [deg]")
+    ax.set_ylabel("transfer ratio omega (top / all)")
+    ax.legend(fontsize=8)
+    return plots.save(fig, path)
+
+
+def summary_line(files) -> str:
+    d = json.load(open(files["json"]))
+    parts = [f"U={r['U']:g} {r['run'].split('/')[0]}: {r['mode_end']}"
+             + (f" at {r['rupture_gap'] * 1e3:.2f} mm, omega {r['omega']:.2f}" if r["rupture_gap"] else "")
+             for r in d["runs"]]
+    return "bridge table: " + "; ".join(parts)

@@ -1,0 +1,194 @@
+"""Parameter identification (thesis Chapter 4): the model constants for a target fluid.
+
+    python -m pylib calibrate --gamma 0.28 --theta 65 --eta 0.04
+    python -m pylib calibrate --collect            # rebuild the tables from the sweeps
+
+The tables are measured, not assumed (docs/calibration.md):
+
+- ``gamma_vs_alpha1.csv``: surface tension of the periodic slab (Kirkwood-Buff) against
+  alpha1, sweep ``cal_gamma``; gamma is linear in alpha1 (Sec. 4.3, Fig. 4.7);
+- ``theta_vs_alpha2.csv``: static angle of a sessile drop against alpha2 at alpha1 =
+  5.42e-4 J, sweep ``cal_theta`` (Sec. 4.4, Fig. 4.9); the angle depends on alpha2/alpha1,
+  so for another alpha1 the alpha2 found is scaled by alpha1 / 5.42e-4 J;
+- ``eta_vs_av.csv``: viscosity from Poiseuille flow against the artificial-viscosity
+  alpha, sweep ``cal_eta`` (Sec. 4.2): ``eta`` is the bulk viscosity from the curvature of
+  the velocity profile (independent of wall slip); ``eta_eq42`` the thesis's Eq. 4.2 from
+  the mean velocity, which assumes no slip and reads low where the wall slips.  eta(av)
+  is close to linear; targets are interpolated.
+
+All at L0 = 2.5e-5 m, h = 3 L0, c = 42 m/s and the other defaults of
+``inputs/include/model.lmp`` (the decks rescale alpha1, alpha2 and av with L0).
+A target outside a table's measured range is an error unless ``--extrapolate``.
+"""
+from __future__ import annotations
+
+import csv
+import os
+
+import numpy as np
+
+from ..core import fit as fitting
+from ..io import read_csv, write_csv
+from ..report import plots
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TABLES = os.path.join(ROOT, "docs", "data", "calibration")
+ALPHA1_REF = 5.42e-4
+
+
+class OutOfRangeError(ValueError):
+    """A target lies outside the calibrated range of a table."""
+
+
+def read_table(path: str) -> dict:
+    """A calibration table (CSV with a header row) as column name -> float array."""
+    table = read_csv(path)
+    if not table or not len(next(iter(table.values()))):
+        raise ValueError(f"{path}: empty table")
+    return table
+
+
+def _check(value, lo, hi, what, extrapolate):
+    if not (lo <= value <= hi) and not extrapolate:
+        raise OutOfRangeError(f"{what} = {value:g} is outside the calibrated range [{lo:g}, {hi:g}] "
+                              "(measure more points with the calibration sweeps, or --extrapolate)")
+    return not (lo <= value <= hi)
+
+
+def alpha1_for(gamma: float, tables: str = TABLES, extrapolate: bool = False) -> dict:
+    """alpha1 (J) for a surface tension gamma (N/m) from the linear fit of the slab table."""
+    t = read_table(os.path.join(tables, "gamma_vs_alpha1.csv"))
+    f = fitting.fit_linear(t["alpha1"], t["gamma"])
+    out = _check(gamma, t["gamma"].min(), t["gamma"].max(), "gamma", extrapolate)
+    a1 = (gamma - f.intercept) / f.slope
+    return {"alpha1": a1, "fit_slope": f.slope, "fit_intercept": f.intercept, "extrapolated": out}
+
+
+def alpha2_for(theta: float, alpha1: float = ALPHA1_REF, tables: str = TABLES,
+               extrapolate: bool = False) -> dict:
+    """alpha2 (J) for a static contact angle theta (deg); the table is at alpha1 = 5.42e-4 J
+    and the angle depends on alpha2 / alpha1, so the result is scaled by alpha1 / 5.42e-4."""
+    t = read_table(os.path.join(tables, "theta_vs_alpha2.csv"))
+    order = np.argsort(t["theta"])
+    th, a2 = t["theta"][order], t["alpha2"][order]
+    out = _check(theta, th.min(), th.max(), "theta", extrapolate)
+    value = interpolate(theta, th, a2)
+    return {"alpha2": value * alpha1 / ALPHA1_REF, "alpha2_at_ref": value, "extrapolated": out}
+
+
+def interpolate(x: float, xs, ys) -> float:
+    """y at ``x`` on the piecewise-linear curve through (xs, ys) (any order), extended
+    linearly beyond its ends by the end segments."""
+    order = np.argsort(xs)
+    xs, ys = np.asarray(xs)[order], np.asarray(ys)[order]
+    if x < xs[0]:
+        return float(ys[0] + (x - xs[0]) * (ys[1] - ys[0]) / (xs[1] - xs[0]))
+    if x > xs[-1]:
+        return float(ys[-1] + (x - xs[-1]) * (ys[-1] - ys[-2]) / (xs[-1] - xs[-2]))
+    return float(np.interp(x, xs, ys))
+
+
+def av_for(eta: float, tables: str = TABLES, extrapolate: bool = False) -> dict:
+    """Artificial-viscosity alpha for a bulk viscosity eta (Pa s), interpolated in the table."""
+    t = read_table(os.path.join(tables, "eta_vs_av.csv"))
+    out = _check(eta, t["eta"].min(), t["eta"].max(), "eta", extrapolate)
+    return {"av": interpolate(eta, t["eta"], t["av"]), "extrapolated": out}
+
+
+def eta_for(av: float, tables: str = TABLES) -> float:
+    """The calibrated viscosity (Pa s) of an artificial-viscosity alpha (inverse of av_for)."""
+    t = read_table(os.path.join(tables, "eta_vs_av.csv"))
+    return interpolate(av, t["av"], t["eta"])
+
+
+# ------------------------------------------------------------------ collection
+
+def _results(sweeps: str, name: str):
+    path = os.path.join(sweeps, name, "results.csv")
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: run 'python -m pylib sweep {name}' first")
+    with open(path) as fh:
+        return [r for r in csv.DictReader(fh) if r.get("status") == "DONE"]
+
+
+def collect(sweeps: str = os.path.join(ROOT, "runs", "sweeps"), out: str = TABLES) -> dict:
+    """Build the three tables and their plots from the calibration sweeps' results."""
+    os.makedirs(out, exist_ok=True)
+    files = {}
+    g = sorted(_results(sweeps, "cal_gamma"), key=lambda r: float(r["alpha1"]))
+    cols = {"alpha1": [float(r["alpha1"]) for r in g], "gamma": [float(r["gamma"]) for r in g],
+            "gamma_err": [float(r["gamma_err"]) for r in g], "rho_bulk": [float(r["rho_bulk"]) for r in g]}
+    files["gamma"] = write_csv(os.path.join(out, "gamma_vs_alpha1.csv"), cols, digits=6)
+    f = fitting.fit_linear(np.array(cols["alpha1"]), np.array(cols["gamma"]))
+    fig, ax = plots.figure()
+    ax.errorbar(np.array(cols["alpha1"]) * 1e4, cols["gamma"], yerr=cols["gamma_err"], fmt="o", label="slab (Kirkwood-Buff)")
+    xs = np.linspace(0, max(cols["alpha1"]) * 1.05, 50)
+    ax.plot(xs * 1e4, f.slope * xs + f.intercept, "k--", lw=0.8,
+            label=f"gamma = {f.slope:.4g} alpha1 {f.intercept:+.3g}")
+    ax.axhline(0.28, color="C3", lw=0.6, ls=":", label="Table 3.1: 0.28 N/m")
+    ax.set_xlabel("alpha1 [1e-4 J]")
+    ax.set_ylabel("gamma [N/m]")
+    ax.legend(fontsize=8)
+    files["gamma_png"] = plots.save(fig, os.path.join(out, "gamma_vs_alpha1.png"))
+
+    e = sorted(_results(sweeps, "cal_eta"), key=lambda r: float(r["av"]))
+    cols = {"av": [float(r["av"]) for r in e], "eta": [float(r["eta_curv"]) for r in e],
+            "eta_err": [float(r["sigma_eta_curv"]) for r in e],
+            "eta_eq42": [float(r["eta_mean"]) for r in e], "eta_eq42_err": [float(r["sigma_eta_mean"]) for r in e],
+            "slip_lo": [float(r["slip_lo"]) for r in e], "slip_hi": [float(r["slip_hi"]) for r in e]}
+    files["eta"] = write_csv(os.path.join(out, "eta_vs_av.csv"), cols, digits=6)
+    fig, ax = plots.figure()
+    ax.errorbar(cols["av"], cols["eta"], yerr=cols["eta_err"], fmt="o-", label="profile curvature (bulk)")
+    ax.errorbar(cols["av"], cols["eta_eq42"], yerr=cols["eta_eq42_err"], fmt="s", mfc="none",
+                label="Eq. 4.2 (mean velocity, assumes no slip)")
+    for v in (0.013, 0.04, 0.185):
+        ax.axhline(v, color="C3", lw=0.5, ls=":")
+    ax.text(0.02, 0.042, "thesis 0.013, 0.04, 0.185 Pa s", color="C3", fontsize=7)
+    ax.set_xlabel("artificial viscosity alpha")
+    ax.set_ylabel("eta [Pa s]")
+    ax.legend(fontsize=8)
+    files["eta_png"] = plots.save(fig, os.path.join(out, "eta_vs_av.png"))
+
+    s = sorted(_results(sweeps, "cal_theta"), key=lambda r: float(r["alpha2"]))
+    s = [r for r in s if r.get("theta") not in (None, "", "nan")]
+    cols = {"alpha2": [float(r["alpha2"]) for r in s], "theta": [float(r["theta"]) for r in s],
+            "theta_err": [float(r["theta_err"]) for r in s], "theta_std": [float(r["theta_std"]) for r in s]}
+    files["theta"] = write_csv(os.path.join(out, "theta_vs_alpha2.csv"), cols, digits=6)
+    fig, ax = plots.figure()
+    ax.errorbar(np.array(cols["alpha2"]) * 1e4, cols["theta"], yerr=cols["theta_std"], fmt="o-", label="sessile drop")
+    ax.axvline(5.69, color="C3", lw=0.6, ls=":", label="Table 3.1 alpha2")
+    ax.set_xlabel("alpha2 [1e-4 J]")
+    ax.set_ylabel("static contact angle [deg]")
+    ax.legend(fontsize=8)
+    files["theta_png"] = plots.save(fig, os.path.join(out, "theta_vs_alpha2.png"))
+    return files
+
+
+def identify(gamma=None, theta=None, eta=None, tables: str = TABLES, extrapolate: bool = False) -> dict:
+    """The model constants for target ``gamma`` (N/m), ``theta`` (deg), ``eta`` (Pa s):
+    ``{'alpha1': ..., 'alpha2': ..., 'av': ...}`` for the targets given (alpha2 at the
+    alpha1 found, else at the reference); :class:`OutOfRangeError` outside the tables."""
+    out = {}
+    alpha1 = ALPHA1_REF
+    if gamma is not None:
+        out["alpha1"] = alpha1_for(gamma, tables, extrapolate)
+        alpha1 = out["alpha1"]["alpha1"]
+    if theta is not None:
+        out["alpha2"] = alpha2_for(theta, alpha1, tables, extrapolate)
+    if eta is not None:
+        out["av"] = av_for(eta, tables, extrapolate)
+    return out
+
+
+def deck_variables(identified: dict, gamma=None, eta=None) -> str:
+    """The ``-var`` options that give a deck the constants of :func:`identify`."""
+    line = []
+    if "alpha1" in identified:
+        line.append(f"-var alpha1 {identified['alpha1']['alpha1']:.4g}")
+    if "alpha2" in identified:
+        line.append(f"-var alpha2 {identified['alpha2']['alpha2']:.4g}")
+    if "av" in identified:
+        line.append(f"-var av {identified['av']['av']:.4g} -var eta_cal {eta:g}")
+    if gamma is not None:
+        line.append(f"-var gamma_cal {gamma:g}")
+    return " ".join(line)

@@ -1,0 +1,213 @@
+"""The angle-vs-Ca table of a set of tube runs (the main job; thesis Figs. 5.3, 5.5).
+
+For every run folder under a root (as the tube sweeps lay them out: the shared
+equilibrium ``equil.dump`` in the root, one ``<direction>_U<U>_eta<eta*>`` folder per
+run, each analysed by ``python -m pylib tube``), one row:
+
+- ``theta_s``: the static angle, the meniscus angle averaged over the last third of the
+  equilibration (both walls);
+- ``theta_d``: the dynamic angle, averaged over the frames after ``t_start`` (the part of
+  the run past the start-up transient), with its standard error;
+- ``v_t``: the mean contact-line speed over the same frames (slope of a straight-line fit
+  of the contact-line height against time: unbiased by stick-slip noise), and
+  ``Ca = eta |v_t| / gamma`` with eta, gamma from meta.json (docs/calibration.md);
+- ``cos_diff = |cos theta_d - cos theta_s|`` (Eq. 2.9).
+
+Writes ``tube_table.csv``, ``tube_table.json`` and ``tube_angles_vs_ca.png`` (dynamic
+angle against Ca, advancing and receding, with and without the IVF, the static angle
+as a line) and ``tube_angles_vs_time.png`` beside them.
+"""
+from __future__ import annotations
+
+import glob
+import json
+import math
+import os
+
+import numpy as np
+
+from .. import io, report
+from ..core.fit import fit_dynamic_angle
+from ..io import read_csv, write_csv, write_json
+from ..measure import analyse
+from ..measure.tube import TubeMeniscus
+from ..report import plots
+from ..report.tube import plot_dynamic_angle_histogram
+
+
+def static_angle(root: str, fraction: float = 1.0 / 3.0) -> dict:
+    """Meniscus angle at the end of the equilibration (``root/equil.dump``)."""
+    dump = os.path.join(root, "equil.dump")
+    if not os.path.exists(dump):
+        raise FileNotFoundError(f"{dump}: no equilibration dump; run the tube deck with -var out {root}")
+    a = TubeMeniscus(dump).run()
+    t = a.results.time
+    sel = t >= t[0] + (1.0 - fraction) * (t[-1] - t[0])
+    th = a.results.theta_mean[sel]
+    th = th[np.isfinite(th)]
+    return {"theta_s": float(th.mean()), "theta_s_err": float(th.std(ddof=1) / math.sqrt(len(th))) if len(th) > 1 else float("nan"),
+            "n": int(len(th))}
+
+
+def run_row(run_dir: str, t_start: float, theta_s: float) -> dict:
+    """One table row from a run folder analysed by ``python -m pylib tube``."""
+    meta = io.read_meta(run_dir)
+    path = os.path.join(run_dir, "analysis", "tube_meniscus.csv")
+    if not os.path.exists(path):
+        report.write(analyse("tube", run_dir))
+    rows = read_csv(path)
+    t = np.asarray(rows["time"], float)
+    th = np.asarray(rows["theta_mean"], float)
+    h = np.asarray(rows["h_cl"], float)
+    sel = (t >= t_start) & np.isfinite(th) & np.isfinite(h)
+    if sel.sum() < 3:
+        raise io.NotConvergedError(f"{run_dir}: {sel.sum()} frames after t = {t_start} s; run longer")
+    slope, _ = np.polyfit(t[sel], h[sel], 1)
+    eta, gamma = meta.get("eta"), meta.get("gamma")
+    ca = eta * abs(slope) / gamma if eta and gamma else float("nan")
+    theta_d = float(th[sel].mean())
+    err = float(th[sel].std(ddof=1) / math.sqrt(sel.sum()))
+    return {"run": os.path.basename(run_dir), "direction": meta.get("direction"), "U": meta.get("U"),
+            "etastar": meta.get("etastar"), "L0": meta.get("L0"), "theta_s": theta_s,
+            "theta_d": theta_d, "theta_d_err": err, "theta_d_std": float(th[sel].std(ddof=1)),
+            "v_t": float(slope), "Ca": ca,
+            "cos_diff": abs(math.cos(math.radians(theta_d)) - math.cos(math.radians(theta_s))),
+            "n_frames": int(sel.sum()), "t_start": t_start}
+
+
+def tube_table(root: str, t_start: float = None, out: str = None) -> dict:
+    """Build the table of every run under ``root``; returns the files written."""
+    runs = sorted(d for d in glob.glob(os.path.join(root, "*_U*_eta*")) if os.path.isdir(d)
+                  and os.path.exists(os.path.join(d, "tube.dump")))
+    if not runs:
+        raise FileNotFoundError(f"{root}: no tube run folders (<direction>_U<U>_eta<eta*>)")
+    st = static_angle(root)
+    rows = []
+    for d in runs:
+        meta = io.read_meta(d)
+        ts = t_start if t_start is not None else 0.5 * float(meta.get("duration") or 0.0)
+        rows.append(run_row(d, ts, st["theta_s"]))
+    out = out or root
+    os.makedirs(out, exist_ok=True)
+    cols = {k: [r[k] for r in rows] for k in rows[0]}
+    fits = group_fits(rows, st["theta_s"])
+    files = {"csv": write_csv(os.path.join(out, "tube_table.csv"), cols),
+             "json": write_json(os.path.join(out, "tube_table.json"),
+                                {"static": st, "runs": rows, "fits": fits})}
+    files["plot"] = plot_angles_vs_ca(os.path.join(out, "tube_angles_vs_ca.png"), rows, st)
+    files["fit_plot"] = plot_fits(os.path.join(out, "tube_cosdiff_vs_ca.png"), rows, fits)
+    files.update(pooled_histograms(out, runs, rows, st["theta_s"]))
+    files["time_plot"] = plot_angles_vs_time(os.path.join(out, "tube_angles_vs_time.png"), runs)
+    return files
+
+
+def group_fits(rows, theta_s: float) -> list:
+    """Eq. 2.9 and Seebergh-Berg power laws, ``|cos th_d - cos th_s| (/(1 + cos th_s)) = A Ca^B``,
+    over the run means of each (direction, eta*) group with at least 3 runs."""
+    out = []
+    for key in sorted({(r["direction"], r["etastar"]) for r in rows}):
+        g = [r for r in rows if (r["direction"], r["etastar"]) == key]
+        if len(g) < 3:
+            continue
+        ca, th = [r["Ca"] for r in g], [r["theta_d"] for r in g]
+        item = {"direction": key[0], "etastar": key[1], "n_runs": len(g)}
+        for form in ("eq2.9", "seebergh_berg"):
+            try:
+                item[form] = fit_dynamic_angle(ca, th, theta_s, form).as_dict()
+            except (ValueError, np.linalg.LinAlgError) as err:
+                item[form] = {"error": str(err)}
+        out.append(item)
+    return out
+
+
+def pooled_histograms(out: str, runs, rows, theta_s: float) -> dict:
+    """Thesis Figs. 5.4, 5.7: the smoothed density histogram of every frame's (Ca, |cos th_d -
+    cos th_s|) after t_start, pooled over the runs of each (direction, eta*) group with at
+    least 2 runs, with the Eq. 2.9 fit to the frames; tube_histogram_<direction>_eta<eta*>.png."""
+    files = {}
+    by_run = {r["run"]: r for r in rows}
+    groups = {}
+    for d in runs:
+        r = by_run[os.path.basename(d)]
+        groups.setdefault((r["direction"], r["etastar"]), []).append((d, r["t_start"]))
+    for (direction, etastar), members in sorted(groups.items()):
+        if len(members) < 2:
+            continue
+        ca, th = [], []
+        for d, ts in members:
+            m = read_csv(os.path.join(d, "analysis", "tube_meniscus.csv"))
+            t = np.asarray(m["time"], float)
+            keep = t >= ts
+            ca.append(np.asarray(m["Ca"], float)[keep])
+            th.append(np.asarray(m["theta_mean"], float)[keep])
+        name = f"histogram_{direction}_eta{etastar:g}"
+        try:
+            files[name] = plot_dynamic_angle_histogram(
+                os.path.join(out, f"tube_{name}.png"), np.concatenate(ca), np.concatenate(th), theta_s,
+                title=f"{direction}, eta* = {etastar:g} Pa s, {len(members)} runs")
+        except (ValueError, np.linalg.LinAlgError):
+            pass                      # too few usable frames for a fit
+    return files
+
+
+def plot_fits(path: str, rows, fits) -> str:
+    """|cos th_d - cos th_s| against Ca per group, with the Eq. 2.9 fit (thesis Figs. 5.4, 5.7)."""
+    fig, ax = plots.figure(size=(5.5, 4.2))
+    colours = {}
+    for k, f in enumerate(fits):
+        colours[(f["direction"], f["etastar"])] = f"C{k}"
+    for r in rows:
+        c = colours.get((r["direction"], r["etastar"]), "0.6")
+        ax.plot(r["Ca"], max(r["cos_diff"], 1e-4), "o" if r["direction"] == "advancing" else "s", color=c)
+    for f in fits:
+        p = f["eq2.9"]
+        if "A" not in p:
+            continue
+        ca = np.logspace(np.log10(min(r["Ca"] for r in rows)), np.log10(max(r["Ca"] for r in rows)), 50)
+        ax.plot(ca, p["A"] * ca ** p["B"], "-", color=colours[(f["direction"], f["etastar"])],
+                label=f"{f['direction']}, eta* = {f['etastar']:g}: B = {p['B']:.2f} +- {p['sigma_B']:.2f}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("Ca = eta v_t / gamma")
+    ax.set_ylabel("|cos theta_d - cos theta_s|")
+    if fits:
+        ax.legend(fontsize=7)
+    return plots.save(fig, path)
+
+
+def plot_angles_vs_ca(path: str, rows, static) -> str:
+    fig, ax = plots.figure(size=(5.5, 4.2))
+    styles = {("advancing", True): ("o", "C0"), ("receding", True): ("s", "C3"),
+              ("advancing", False): ("o", "0.5"), ("receding", False): ("s", "0.3")}
+    for r in rows:
+        ivf = bool(r["etastar"])
+        m, c = styles[(r["direction"], ivf)]
+        ax.errorbar(r["Ca"], r["theta_d"], yerr=r["theta_d_std"], fmt=m, color=c, mfc=c if ivf else "none",
+                    label=f"{r['direction']}, eta* = {r['etastar']:g} Pa s")
+    ax.axhline(static["theta_s"], color="k", ls="--", lw=0.8, label=f"static {static['theta_s']:.1f} deg")
+    ax.set_xscale("log")
+    ax.set_xlabel("Ca = eta v_t / gamma")
+    ax.set_ylabel("dynamic contact angle [deg]")
+    h, lab = ax.get_legend_handles_labels()
+    seen = dict(zip(lab, h))
+    ax.legend(seen.values(), seen.keys(), fontsize=7)
+    return plots.save(fig, path)
+
+
+def plot_angles_vs_time(path: str, runs) -> str:
+    fig, ax = plots.figure(size=(6.0, 4.0))
+    for d in runs:
+        rows = read_csv(os.path.join(d, "analysis", "tube_meniscus.csv"))
+        ax.plot(np.asarray(rows["time"], float) * plots.MS, rows["theta_mean"], ".-", ms=2,
+                label=os.path.basename(d))
+    ax.set_xlabel("t [ms]")
+    ax.set_ylabel("contact angle (both walls) [deg]")
+    ax.legend(fontsize=7)
+    return plots.save(fig, path)
+
+
+def summary_line(files) -> str:
+    d = json.load(open(files["json"]))
+    parts = [f"{r['direction'][:3]} eta*={r['etastar']:g}: {r['theta_d']:.1f} deg at Ca {r['Ca']:.2g}"
+             for r in d["runs"]]
+    return f"tube table: static {d['static']['theta_s']:.1f} deg; " + "; ".join(parts)

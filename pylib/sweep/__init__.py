@@ -1,0 +1,24 @@
+"""Sweeps: sets of LAMMPS cases run in parallel, restartably, with progress (thesis Ch. 5, 6).
+
+A **case** is one deck run (its ``-var`` values and its folder); a **sweep** is a named
+list of cases with an optional analysis collected into one table.  The definition format,
+folders, scheduling, the mpi4py mode and collection are described in docs/sweeps.md.
+
+- :mod:`.definition`: cases from a JSON definition (``pylib/sweep/definitions/``);
+- :mod:`.status`: ``DONE`` / ``FAILED`` records; :mod:`.launch`: one case as ``lmp`` or
+  through the ``lammps`` module; :mod:`.schedule`: which cases run when;
+  :mod:`.mpi`: the mpi4py mode; :mod:`.collect`: the results table; :mod:`.cli`:
+  ``python -m pylib sweep``.
+"""
+from .collect import (add_summary, analyse_case, analysis_cache_path, analysis_label, case_row,
+                      collect, flatten, write_table)
+from .definition import (BUILTIN_DIR, DEFAULT_ROOT, ROOT, Case, Sweep, SweepError, builtin_sweeps,
+                         check_distinct, definition_path, expand_variables, fill_placeholders,
+                         format_result_dir, grid_points, lammps_value, load_sweep, make_cases, slug,
+                         sweep_from_dict, varying_names)
+from .launch import (MPI_ENV, CaseResult, failure_message, first_error, format_duration,
+                     library_args, lmp_command, run_case_library, run_case_subprocess)
+from .mpi import mpi_rounds, run_mpi4py_mode
+from .schedule import (SweepSummary, default_jobs, dry_run, may_start, plan, prepare_case,
+                       prepare_groups, run_pool, run_subprocess_mode, run_sweep)
+from .status import DONE, FAILED, LOG, STDOUT, is_done, read_status, write_status

@@ -1,0 +1,83 @@
+"""The liquid bridge on a reduced deck (L0 = 5e-5 m, 5 ms equilibration, the top substrate
+pulled at 0.15 m/s from a 1 mm to a 4 mm gap; ~3 min for the two runs side by side).
+
+Measured with these settings (docs/bridge.md): with the density floor the bridge thins
+smoothly and breaks at a 3.2-3.3 mm gap (15 ms; the thesis: 15.2 ms) into a top and a
+bottom drop.  Without it the stretched liquid is under tension and falls to the tensile
+instability: it foams (densities up to 1.2 rho0, pieces tearing off and re-joining) and
+breaks later, at 3.5-4.2 mm depending on round-off - not the thesis's 'never'
+(docs/bridge.md: our c = 42 m/s makes the tension 200x the thesis's)."""
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from lmp_run import run_lmp, thermo_table
+from pylib.measure import BridgeRupture
+
+REDUCED = {"L0": 5e-5, "tequil": 0.005, "U": 0.15, "mode": "top", "gapmax": 4.0e-3, "nframes": 80}
+
+
+@pytest.fixture(scope="module")
+def bridges(tmp_path_factory):
+    out = tmp_path_factory.mktemp("bridge")
+
+    def stretch(floor):
+        text = run_lmp("inputs/bridge.in", dict(REDUCED, floor=floor, out=out / floor), timeout=1200)
+        a = BridgeRupture(str(out / floor / f"top_U0.15_floor{floor}" / "bridge.dump")).run()
+        a.thermo = thermo_table(text)          # the stretch's thermo
+        return a
+
+    with ThreadPoolExecutor(2) as pool:
+        return dict(zip(("yes", "no"), pool.map(stretch, ("yes", "no"))))
+
+
+def torn_and_rejoined(connected) -> int:
+    """Frames where the liquid was found in pieces before a later frame joined it again."""
+    c = np.asarray(connected, bool)
+    last = np.flatnonzero(c)
+    return int((~c[: last[-1]]).sum()) if len(last) else 0
+
+
+def test_floor_gives_a_clean_rupture_and_the_tait_eos_alone_a_foam(bridges):
+    """Sec. 6.1 and Eq. 6.1: with the floor rho* = max(rho, rho0) the neck's pressure is 0,
+    the bridge stays one piece until it breaks once, before the gap reaches 3.6 mm, and
+    its densities stay within 6% of rho0.  With the Tait EOS alone the stretched liquid
+    is under tension: it tears apart and re-joins (at least 2 frames) and compresses
+    locally above 1.1 rho0."""
+    y, n = bridges["yes"], bridges["no"]
+    s = y.results.summary
+    assert s["mode"] in ("ruptured", "droplet in the middle")
+    assert s["rupture_gap"] is not None and s["rupture_gap"] < 3.6e-3
+    assert torn_and_rejoined(y.results.connected) == 0
+    assert max(y.thermo["c_rhomax"]) < 1.06 * 1000.0
+    assert torn_and_rejoined(n.results.connected) >= 2
+    assert max(n.thermo["c_rhomax"]) > 1.1 * 1000.0
+
+
+def test_liquid_is_conserved_and_symmetric_wetting_splits_it_evenly(bridges):
+    """Every liquid particle is in the bridge, the top part, the bottom part or a free
+    piece, in every frame; with the same alpha2 on both substrates the top keeps
+    omega = 0.5 +- 0.15 (the top moves, so inertia may bias it: measured 0.47)."""
+    r = bridges["yes"].results
+    n = r.summary["n_liquid"]
+    total = r.n_top + r.n_bottom + r.n_free + r.n_bridge
+    assert n == 640 and np.all(total == n)
+    assert r.summary["omega"] == pytest.approx(0.5, abs=0.15)
+    assert r.summary["omega"] + r.summary["omega_bottom"] + r.summary["omega_satellite"] == pytest.approx(1.0)
+
+
+def test_capillary_force_is_attractive_before_rupture_and_vanishes_after(bridges):
+    """The summed reaction on the top substrate (forces.txt) pulls it down while the bridge
+    holds (measured -0.87 N/m: 2 gamma = 0.56 N/m from the contact lines plus the Laplace
+    suction) and after rupture only the weight of the drop hanging on it remains (0.007
+    N/m): |mean| below 5% of the value before."""
+    a = bridges["yes"]
+    f = a.results.forces
+    assert f is not None
+    t, fy = np.asarray(f["time"]), np.asarray(f["Fy_top"])
+    t_r = a.results.summary["rupture_time"]
+    before = fy[(t > 0.1 * t_r) & (t < 0.6 * t_r)].mean()
+    after = fy[t > 1.25 * t_r].mean()
+    assert before < -0.3
+    assert abs(after) < 0.05 * abs(before)

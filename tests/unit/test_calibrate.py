@@ -1,0 +1,80 @@
+"""Parameter identification (pylib.studies.calibrate, python -m pylib calibrate) on the committed calibration tables, and the
+slab surface-tension analysis on a synthetic series."""
+import json
+import os
+
+import numpy as np
+import pytest
+
+from pylib import cli, io, report
+from pylib.core.fit import fit_linear
+from pylib.core.stats import block_error
+from pylib.measure import SlabTension
+from pylib.studies import calibrate
+
+
+def test_tables_hold_the_thesis_facts():
+    """The measured tables say what MODEL.md's calibration conditions require: gamma is
+    linear in alpha1 (r^2 > 0.999) and close to 0.28 N/m at alpha1 = 5.42e-4 J (2%); the
+    angle falls monotonically with alpha2 from hydrophobic (> 150 deg) to hydrophilic
+    (< 45 deg); the viscosity rises monotonically with av and 0.04 Pa s lies inside."""
+    g = calibrate.read_table(os.path.join(calibrate.TABLES, "gamma_vs_alpha1.csv"))
+    f = fit_linear(g["alpha1"], g["gamma"])
+    assert f.r2 > 0.999
+    assert f.slope * 5.42e-4 + f.intercept == pytest.approx(0.28, rel=0.02)
+    t = calibrate.read_table(os.path.join(calibrate.TABLES, "theta_vs_alpha2.csv"))
+    order = np.argsort(t["alpha2"])
+    assert np.all(np.diff(t["theta"][order]) < 0)
+    assert t["theta"].max() > 150 and t["theta"].min() < 45
+    e = calibrate.read_table(os.path.join(calibrate.TABLES, "eta_vs_av.csv"))
+    order = np.argsort(e["av"])
+    assert np.all(np.diff(e["eta"][order]) > 0)
+    assert e["eta"].min() < 0.04 < e["eta"].max()
+
+
+def test_identification_inverts_the_tables():
+    """What calibrate gives, put back into the tables, returns the target (interpolation),
+    and the defaults of the decks come out for the thesis's fluid."""
+    a1 = calibrate.alpha1_for(0.28)["alpha1"]
+    assert a1 == pytest.approx(5.42e-4, rel=0.03)
+    av = calibrate.av_for(0.04)["av"]
+    assert calibrate.eta_for(av) == pytest.approx(0.04, rel=1e-9)
+    assert av == pytest.approx(0.225, rel=0.03)       # inputs/include/model.lmp
+    a2 = calibrate.alpha2_for(65.0)["alpha2"]
+    assert 4.5e-4 < a2 < 5.0e-4
+    # another alpha1: the angle depends on alpha2/alpha1 only, so alpha2 scales with it
+    assert calibrate.alpha2_for(65.0, alpha1=2 * 5.42e-4)["alpha2"] == pytest.approx(2 * a2, rel=1e-12)
+
+
+def test_targets_outside_the_calibrated_range_are_refused():
+    with pytest.raises(calibrate.OutOfRangeError, match="outside the calibrated range"):
+        calibrate.alpha2_for(5.0)
+    with pytest.raises(calibrate.OutOfRangeError):
+        calibrate.av_for(1.0)
+    assert calibrate.av_for(1.0, extrapolate=True)["extrapolated"]
+    assert cli.main(["calibrate", "--theta", "5"]) == 2
+
+
+def test_slab_analysis_recovers_a_known_tension(tmp_path):
+    """A synthetic gamma.txt (0.28 N/m + an oscillation + noise): the second-half mean is
+    0.28 within 3 standard errors, and the block error is of the right size."""
+    rng = np.random.default_rng(3)
+    n = 200
+    step = np.arange(n) * 100
+    gamma = 0.28 + 0.002 * np.sin(step / 700.0) + rng.normal(0, 0.001, n)
+    rho = 1010 + rng.normal(0, 0.1, n)
+    with open(tmp_path / "gamma.txt", "w") as fh:
+        fh.write("# Time-averaged data\n# TimeStep v_gamma v_rhobulk\n")
+        for s, g_, r in zip(step, gamma, rho):
+            fh.write(f"{s} {g_} {r}\n")
+    io.write_meta(str(tmp_path), {"scene": "slab", "dt": 4e-7, "alpha1": 5.42e-4, "L0": 2.5e-5})
+    a = SlabTension(str(tmp_path)).run()
+    s = a.results.summary
+    assert abs(s["gamma"] - 0.28) < 3 * s["gamma_err"] + 1e-4
+    assert 1e-5 < s["gamma_err"] < 2e-3
+    assert s["rho_bulk"] == pytest.approx(1010, abs=0.1)
+    files = report.write(a)
+    assert os.path.exists(files["plot"]) and json.load(open(files["summary"]))["gamma"] == pytest.approx(s["gamma"])
+    # uncorrelated noise: the block error matches sigma / sqrt(n)
+    x = rng.normal(0, 1, 10000)
+    assert block_error(x, 10) == pytest.approx(0.01, rel=0.5)
