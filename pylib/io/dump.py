@@ -187,9 +187,10 @@ def check_finite(fr: Frame, path: str, index: int) -> Frame:
         bad = ~np.isfinite(values).all(axis=1)
         if bad.any():
             first = int(np.flatnonzero(bad)[0])
+            shown = ", ".join(f"{v:.4g}" for v in values[first])
             raise DamagedFileError(
                 f"{path}: frame {index} (step {fr.step}): particle id {int(fr.ids[first])} has "
-                f"non-finite {what} {values[first].tolist()} ({int(bad.sum())} particles in all); "
+                f"non-finite {what} ({shown}), {int(bad.sum())} particle(s) in all; "
                 "the run went unstable before this frame")
     return fr
 

@@ -196,8 +196,8 @@ class DumpAnalysis(Measurement, AnalysisBase):
             except (ValueError, IndexError, EOFError) as exc:
                 if not _from_reader(exc):
                     raise
-                raise io.DamagedFileError(f"{self.dump_path}: unreadable frame after frame "
-                                          f"{self._ts.frame} ({exc})") from None
+                raise io.DamagedFileError(f"{self.dump_path}: frame {self._ts.frame} is unreadable "
+                                          f"({exc}); the file is damaged") from None
         note = self.dump_index.note
         if note and isinstance(self.results.get("summary"), dict):
             self.results.summary["dump_note"] = note
