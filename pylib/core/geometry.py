@@ -157,6 +157,34 @@ def fit_circle(points) -> CircleFit:
                      math.sqrt(float(r @ r) / n) * scale, n, cov)
 
 
+def fit_circle_of_radius(points, R: float, centre) -> CircleFit:
+    """The circle of given radius ``R`` that best fits ``points`` (orthogonal distances),
+    its centre started at ``centre``: the side of a drop whose curvature the whole drop
+    fixes.  The covariance is of (xc, yc) only (R exact)."""
+    p = _xy(points)
+    if len(p) < 3:
+        raise ValueError(f"a circle fit needs at least 3 points, got {len(p)}")
+    scale = max(R, 1e-30)
+    q = p / scale
+
+    def res(c):
+        return np.hypot(q[:, 0] - c[0], q[:, 1] - c[1]) - 1.0
+
+    sol = optimize.least_squares(res, np.asarray(centre, dtype=float) / scale, method="lm",
+                                 xtol=1e-14, ftol=1e-14)
+    r = res(sol.x)
+    s2 = float(r @ r) / max(len(p) - 2, 1)
+    try:
+        cov2 = np.linalg.inv(sol.jac.T @ sol.jac) * s2 * scale ** 2
+    except np.linalg.LinAlgError:
+        cov2 = np.full((2, 2), np.inf)
+    cov = np.zeros((3, 3))
+    cov[:2, :2] = cov2
+    sig = np.sqrt(np.abs(np.diag(cov2)))
+    return CircleFit(sol.x[0] * scale, sol.x[1] * scale, R, sig[0], sig[1], 0.0,
+                     math.sqrt(float(r @ r) / len(p)) * scale, len(p), cov)
+
+
 # -- angles at walls ------------------------------------------------------------------
 @dataclass(frozen=True)
 class Wall:

@@ -58,6 +58,16 @@ def converged_mean(values, n_last: int = 5, rtol: float = 0.02, name: str = "val
     return mean, err
 
 
+def window_summary(values, name: str) -> dict:
+    """``{name: mean, name_std: standard deviation, name_err: std / sqrt(n)}`` of the finite
+    ``values`` (NaN where there are too few): the frame averages of the measurements."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    std = float(v.std(ddof=1)) if len(v) > 1 else float("nan")
+    return {name: float(v.mean()) if len(v) else float("nan"), f"{name}_std": std,
+            f"{name}_err": std / math.sqrt(len(v)) if len(v) > 1 else float("nan")}
+
+
 def block_error(x, nblocks: int = 5) -> float:
     """Standard error of the mean of a correlated series from ``nblocks`` block means."""
     x = np.asarray(x, float)

@@ -25,6 +25,7 @@ import inspect
 import os
 import warnings
 
+import numpy as np
 from MDAnalysis.analysis.base import AnalysisBase
 
 from .. import io
@@ -88,9 +89,10 @@ class DumpAnalysis(Measurement, AnalysisBase):
     """Base of the capsph measurements on a dump.
 
     Subclasses set ``scene``, ``columns`` (extra dump columns read into ``Frame.data``),
-    ``needs_velocity``, implement ``_prepare``/``_analyse(frame)``/``_conclude``."""
+    ``optional_columns`` (read when present), ``needs_velocity``, implement ``_prepare``/``_analyse(frame)``/``_conclude``."""
 
     columns: tuple = io.DEFAULT_COLUMNS
+    optional_columns: tuple = ()        # read when the dump has them
     needs_velocity: bool = False
 
     def __init__(self, dump, meta: dict | None = None, columns=None, verbose=False, **kwargs):
@@ -106,6 +108,7 @@ class DumpAnalysis(Measurement, AnalysisBase):
         if self.needs_velocity:
             needed += ("vx", "vy", "vz")
         self._head = io.require_columns(path, needed)
+        columns += tuple(c for c in self.optional_columns if c in self._head["columns"] and c not in columns)
         self.dump_index = io.check_dump(path)
         if universe is None:
             universe = io.universe(path, columns)
@@ -165,6 +168,14 @@ class DumpAnalysis(Measurement, AnalysisBase):
             ts = self._trajectory[index]
         fr = io.frame(self.universe, ts, self._head["lo"], self.meta.get("dt"), self._times)
         return io.check_finite(fr, self.dump_path, index)
+
+    def areas(self, particles: io.Frame):
+        """The area m / rho each particle stands for (meta.json ``m0`` over ``c_rho``; L0^2
+        when either is missing)."""
+        m0 = self.meta_value("m0", None, kind=float)
+        if m0 and "c_rho" in particles.data:
+            return m0 / particles.rho
+        return np.full(len(particles.ids), self.L0 ** 2)
 
     def liquid(self, frame: io.Frame) -> io.Frame:
         """The liquid particles of ``frame``; :class:`EmptySelectionError` if none."""

@@ -1,36 +1,48 @@
 """Static contact angle of a sessile drop on a horizontal plate (thesis Sec. 4.4, Fig. 4.8-4.9).
 
-Per frame :class:`SessileContactAngle`
+Per frame :class:`SessileContactAngle` takes the liquid's largest connected piece (a
+splashed particle cannot bias it), gives each particle its area m / rho (``m0`` and
+``c_rho``; L0^2 without them) and measures the angle twice, independently:
 
-1. takes the liquid (its largest connected piece, so a splashed particle cannot bias it);
-2. leaves out the ``skip_layers`` liquid layers next to the plate (y < plate_top +
-   skip_layers L0), as the thesis does for the tube (Sec. 5.1, "the first three layers ...
-   are neglected"; Sec. 2.2.3), takes the outermost of the remaining liquid particles per
-   angular bin around the drop's centroid, and keeps those that are free-surface
-   particles (neighbour-count deficiency, plate particles counted as neighbours) -- so a
-   depleted band inside the drop (the model adsorbs a dense first layer on a wetting
-   plate) is never mistaken for its surface;
-3. fits a circle to them; the free surface lies half a spacing beyond the outermost
-   particle centres, so the fitted radius is increased by ``radius_offset`` (default
-   L0 / 2, the same convention as the plate surface = top solid row + L0 / 2);
-4. takes the angle where the circle meets the plate, inside the liquid:
-   cos(theta) = (plate_top - yc) / R. The whole-drop circle gives ``theta``; circles fitted
-   separately to the left and the right half of the surface give ``theta_left`` and
-   ``theta_right`` (their mean and difference show asymmetry).
+**circle** (``theta``, ``theta_left``, ``theta_right``): the equal-area free surface
+(:func:`pylib.core.surface.dividing_surface`: column heights on the top, row ends on the
+sides) above the ``skip_layers`` liquid layers next to the plate, which are left out as
+the thesis does (Sec. 5.1, "the first three layers ... are neglected"); a circle fitted to
+it, refitted on the surface found around it; the angle where it meets the plate, inside
+the liquid: cos(theta) = (plate_top - yc) / R.  Circles fitted to the left and the right
+half of the surface, with the whole drop's radius, give ``theta_left`` and ``theta_right``.
 
-Angles are in degrees and recovered from ~20 to ~160 degrees.
+**area** (``theta_area``): a 2D circular segment has A = R^2 (theta - sin theta cos theta)
+and a base half-width a = R sin theta; A is the drop's area and a the half-width of its
+lowest rows corrected to the plate for the angle (:func:`area_angle`), so theta solves
+A / a^2 = (theta - sin theta cos theta) / sin^2 theta.  It needs no fit and no layer left
+out, and stays right on thin drops.
+
+A thin drop leaves little surface above the skipped layers: an arc that rises less than
+``min_rise`` spacings above them cannot fix a circle's curvature, and its angle comes out
+several degrees low.  Such a frame gets no circle angle (NaN, with the reason in
+``summary['theta_note']``); if no frame has one, :meth:`SessileContactAngle.run` raises
+:class:`pylib.io.EmptySelectionError` with the reason and the area estimate
+(``--skip-layers`` lowers the layers left out, at the cost of fitting the distorted ones).
+
+On synthetic caps (tests/unit/test_pylib_thin_drops.py: 20-150 deg, 40-200 particles
+across, jitter up to 0.2 L0, several seeds) both estimates are within 2 deg wherever the
+circle is not refused.
 """
 from __future__ import annotations
 
-import dataclasses
+import argparse
 import math
+import warnings
 
 import numpy as np
 
 from .. import io
-from ..core import geometry
-from ..core.stats import converged_mean
+from ..core import geometry, surface
+from ..core.stats import converged_mean, window_summary
 from .base import DumpAnalysis
+
+MIN_RISE = 8.0      # spacings the surface must rise above the skipped layers for a circle
 
 
 def cap_angle_uncertainty(fit: geometry.CircleFit, y_plate: float) -> float:
@@ -41,139 +53,181 @@ def cap_angle_uncertainty(fit: geometry.CircleFit, y_plate: float) -> float:
     return math.degrees(math.sqrt(max(grad @ fit.cov @ grad, 0.0)))
 
 
-def drop_surface(liquid_xy, L0: float, plate_top: float, skip_layers: float = 3,
-                 solid_xy=None, angular_bins: int = 120) -> np.ndarray:
-    """Indices of the free-surface particles of a drop used for its circle fit."""
-    xy = np.asarray(liquid_xy)[:, :2]
-    surf = geometry.free_surface_mask(xy, L0, others=solid_xy)
-    above = np.flatnonzero(xy[:, 1] > plate_top + skip_layers * L0)
-    if len(above) < 6:
-        raise io.EmptySelectionError(f"{len(above)} liquid particles above {skip_layers} layers "
-                                     "from the plate; a circle fit needs 6")
-    centre = xy[above].mean(axis=0)
-    outer = above[geometry.outermost_per_angle(xy[above], centre, angular_bins)]
-    cand = outer[surf[outer]]
-    if len(cand) < 6:
-        raise io.EmptySelectionError(f"{len(cand)} free-surface particles above "
-                                     f"{skip_layers} layers from the plate; a circle fit needs 6")
-    return cand
+def area_angle(xy, area, plate_top: float, spacing: float, base_layers: float = 8.0) -> dict:
+    """The angle of the circular segment with the drop's area and base (``theta_area``, deg).
+
+    The base comes from the area of the drop's lowest ``base_layers`` spacings (less on a
+    thin drop: at most half its height), the line softened over a spacing
+    (:func:`pylib.core.surface.base_from_slab`): a count over several layers, which their
+    uneven spacing next to the plate does not disturb.  The angle and the base are
+    iterated to agreement."""
+    xy = np.asarray(xy)[:, :2]
+    total = float(np.sum(area))
+    top = xy[:, 1].max() - plate_top
+    H = min(base_layers * spacing, 0.5 * top)
+    if H < spacing:
+        raise io.EmptySelectionError(f"the drop is {top / spacing:.1f} spacings tall: too thin for "
+                                     "an area/base estimate")
+    below = surface.area_below(xy, area, plate_top + H, spacing)
+    theta = math.pi / 2
+    for _ in range(200):
+        a = surface.base_from_slab(below, H, theta)
+        new = surface.cap_angle_from_area(total, a)
+        if not math.isfinite(new) or abs(new - theta) < 1e-12:
+            theta = new
+            break
+        theta = 0.5 * (theta + new)
+    R = a / math.sin(theta) if math.isfinite(theta) else float("nan")
+    return {"theta_area": math.degrees(theta), "base_width": 2.0 * a, "area": total,
+            "x_base": float(np.average(xy[:, 0], weights=area)), "R_area": R}
 
 
-def trim_inner(points, tol: float, rounds: int = 3) -> np.ndarray:
-    """Points of a circular surface without those lying more than ``tol`` inside the
-    fitted circle (particles of a depleted band inside the drop that the surface
-    detection caught), refitting after each round."""
-    p = np.asarray(points)[:, :2]
+def circle_angles(xy, area, plate_top: float, spacing: float, skip_layers: float, start,
+                  rounds: int = 3, min_rise: float = MIN_RISE) -> dict:
+    """The circle fitted to the equal-area surface above ``skip_layers`` spacings, started
+    from the circle ``start`` (xc, yc, R): its angle with the plate (``theta``), error and
+    the half-drop angles; ``theta_note`` says why there is none (then NaN)."""
+    y_cut = plate_top + skip_layers * spacing
+    circle, fit, pts = start, None, np.zeros((0, 2))
     for _ in range(rounds):
-        if len(p) < 8:
-            break
-        fit = geometry.fit_circle(p)
-        d = np.hypot(p[:, 0] - fit.xc, p[:, 1] - fit.yc)
-        keep = d > fit.R - tol
-        if keep.all():
-            break
-        p = p[keep]
-    return p
-
-
-def sessile_angles(points, plate_top: float, radius_offset: float, trim: float = None) -> dict:
-    """Circle fits of drop-surface ``points`` and their angles with the plate y = plate_top.
-    ``trim`` (a length, e.g. 2 L0): leave out points that far inside the fitted circle."""
-    p = np.asarray(points)[:, :2]
-    if trim:
-        p = trim_inner(p, trim)
-    fit = geometry.fit_circle(p)
-    fit = dataclasses.replace(fit, R=fit.R + radius_offset)
+        pts = surface.dividing_surface(xy, area, circle, y_cut, spacing)
+        rise = (pts[:, 1].max() - y_cut) / spacing if len(pts) else 0.0
+        if len(pts) < 8 or rise < min_rise:
+            return _no_circle(pts, rise, skip_layers, min_rise)
+        fit = geometry.fit_circle(pts)
+        circle = (fit.xc, fit.yc, fit.R)
     out = {"theta": geometry.plate_angle(fit.yc, fit.R, plate_top),
            "sigma_theta": cap_angle_uncertainty(fit, plate_top), "R": fit.R, "xc": fit.xc,
-           "yc": fit.yc, "rms": fit.rms, "n_surface": len(p), "fit": fit}
-    for side, half, wetted in (("left", p[:, 0] < fit.xc, +1), ("right", p[:, 0] >= fit.xc, -1)):
-        pts = p[half]
-        if len(pts) < 4:
+           "yc": fit.yc, "rms": fit.rms, "n_surface": len(pts), "rise": rise, "fit": fit,
+           "points": pts, "theta_note": ""}
+    for side, half, wetted in (("left", pts[:, 0] < fit.xc, +1), ("right", pts[:, 0] >= fit.xc, -1)):
+        p = pts[half]
+        if len(p) < 4:
             out[f"theta_{side}"] = float("nan")
             continue
-        hf = geometry.fit_circle(pts)
-        hf = dataclasses.replace(hf, R=hf.R + radius_offset)
-        near = pts[np.argmin(pts[:, 1])]
+        hf = geometry.fit_circle_of_radius(p, fit.R, (fit.xc, fit.yc))     # the drop's curvature
+        near = p[np.argmin(p[:, 1])]
         out[f"theta_{side}"] = geometry.circle_wall_angle(hf, geometry.Wall("y", plate_top, +1, wetted), near)
-    out["theta_mean"] = 0.5 * (out["theta_left"] + out["theta_right"])
-    out["theta_diff"] = out["theta_left"] - out["theta_right"]
     h = fit.R ** 2 - (plate_top - fit.yc) ** 2
     half_base = math.sqrt(h) if h > 0 else float("nan")
     out["x_left"], out["x_right"] = fit.xc - half_base, fit.xc + half_base
     return out
 
 
+def _no_circle(pts, rise, skip_layers, min_rise) -> dict:
+    nan = float("nan")
+    out = {k: nan for k in ("theta", "sigma_theta", "R", "xc", "yc", "rms", "theta_left",
+                            "theta_right", "x_left", "x_right")}
+    out.update(n_surface=len(pts), rise=rise, fit=None, points=pts,
+               theta_note=f"the surface rises {rise:.1f} spacings above the {skip_layers:g} layers "
+                          f"left out, less than the {min_rise:g} a circle fit needs (a thin drop)")
+    return out
+
+
+def sessile_angles(xy, area, plate_top: float, spacing: float, skip_layers: float = 3,
+                   min_rise: float = MIN_RISE) -> dict:
+    """Both estimates of a drop's angle (degrees): ``theta`` (circle, NaN when refused,
+    ``theta_note`` says why), ``theta_left``/``theta_right``, ``theta_area`` and what they
+    rest on (module doc)."""
+    xy = np.asarray(xy, dtype=float)[:, :2]
+    area = np.broadcast_to(np.asarray(area, dtype=float), (len(xy),))
+    a = area_angle(xy, area, plate_top, spacing)
+    theta = math.radians(a["theta_area"])
+    start = (a["x_base"], plate_top - a["R_area"] * math.cos(theta), a["R_area"])
+    out = dict(a)
+    out.update(circle_angles(xy, area, plate_top, spacing, skip_layers, start, min_rise=min_rise))
+    out["theta_mean"] = 0.5 * (out["theta_left"] + out["theta_right"])
+    out["theta_diff"] = out["theta_left"] - out["theta_right"]
+    return out
+
+
 class SessileContactAngle(DumpAnalysis):
-    """Static contact angle of a sessile drop, per frame and time-averaged.
+    """Static contact angle of a sessile drop, per frame and time-averaged (module doc).
 
     meta.json keys read: ``L0``, ``liquid_types``, ``solid_types``, ``plate_top``,
-    ``skip_layers`` (default 3).
+    ``skip_layers`` (default 3; the ``skip_layers`` parameter overrides it), ``m0``.
 
-    ``results`` per frame: ``time``, ``step``, ``theta`` (whole-drop circle),
-    ``sigma_theta`` (from the fit covariance), ``theta_left``, ``theta_right``,
+    ``results`` per frame: ``time``, ``step``, ``theta`` (whole-drop circle, NaN when
+    refused), ``sigma_theta`` (from the fit covariance), ``theta_left``, ``theta_right``,
     ``theta_mean``, ``theta_diff``, ``R``, ``xc``, ``yc``, ``x_left``, ``x_right``
-    (contact points), ``rms``, ``n_surface``; ``summary``: time averages over the frames
-    at t >= ``t_start`` (``theta``, ``theta_err`` = standard error, ``theta_std``, the
-    same for left/right/mean/diff) and ``converged`` (spread of the last ``n_last``
+    (contact points), ``rms``, ``n_surface``, ``rise`` (spacings the surface rises above
+    the skipped layers), ``theta_area``, ``base_width``, ``area``; ``summary``: time
+    averages over the frames at t >= ``t_start`` (``theta``, ``theta_err`` = standard
+    error, ``theta_std``, the same for left/right/mean/diff and ``theta_area``),
+    ``theta_note`` for refused frames, and ``converged`` (spread of the last ``n_last``
     frames within ``atol_deg``)."""
     scene = "sessile"
-    help = "sessile drop: static contact angle (circle fit)"
+    help = "sessile drop: static contact angle (circle fit and area/base estimate)"
     columns = ()
+    optional_columns = ("c_rho",)
     series = ("time", "step", "theta", "sigma_theta", "theta_left", "theta_right", "theta_mean",
-             "theta_diff", "R", "xc", "yc", "x_left", "x_right", "rms", "n_surface")
+              "theta_diff", "R", "xc", "yc", "x_left", "x_right", "rms", "n_surface", "rise",
+              "theta_area", "base_width", "area")
 
-    def __init__(self, dump, t_start: float = 0.0, radius_offset=None, angular_bins: int = 120,
-                 link: float = 1.5, n_last: int = 5, atol_deg: float = 2.0, meta=None, **kwargs):
+    def __init__(self, dump, t_start: float = 0.0, skip_layers=None, min_rise: float = MIN_RISE,
+                 link: float = 1.5, n_last: int = 5, atol_deg: float = 2.0, meta=None,
+                 angular_bins=None, **kwargs):
         super().__init__(dump, meta=meta, **kwargs)
+        if angular_bins is not None:
+            warnings.warn("sessile: angular_bins (--angular-bins) is ignored: the surface is found by "
+                          "area, not by the outermost particle per angular bin", DeprecationWarning)
         self.plate_top = self.meta_value("plate_top", kind=float)
-        self.skip_layers = self.meta_value("skip_layers", 3, kind=float)
-        self.radius_offset = 0.5 * self.L0 if radius_offset is None else float(radius_offset)
-        self.t_start, self.angular_bins, self.link = t_start, angular_bins, link
+        self.skip_layers = (self.meta_value("skip_layers", 3, kind=float) if skip_layers is None
+                            else float(skip_layers))
+        self.t_start, self.min_rise, self.link = t_start, min_rise, link
         self.n_last, self.atol_deg = n_last, atol_deg
 
     @classmethod
     def add_arguments(cls, p):
         p.add_argument("--t-start", type=float, default=0.0, help="leave out frames before this time (s)")
-        p.add_argument("--angular-bins", type=int, default=120, help="bins of the outermost-particle pick")
+        p.add_argument("--skip-layers", type=float,
+                       help="liquid layers next to the plate left out of the circle fit (default: meta.json's, 3)")
+        p.add_argument("--angular-bins", type=int, help=argparse.SUPPRESS)     # ignored, see __init__
 
     def _prepare(self):
         self._rows = {k: [] for k in self.series}
+        self._notes = []
         self.last_fit = None
 
     def _analyse(self, frame):
         liq = self.liquid(frame)
         drop = liq.select(geometry.largest_cluster(liq.x, self.link * self.L0))
         solid = frame.of_types(self.solid_types).x[:, :2] if self.solid_types else None
-        idx = drop_surface(drop.x, self.L0, self.plate_top, self.skip_layers, solid, self.angular_bins)
-        a = sessile_angles(drop.x[idx], self.plate_top, self.radius_offset, trim=2.0 * self.L0)
+        a = sessile_angles(drop.x, self.areas(drop), self.plate_top, self.L0, self.skip_layers, self.min_rise)
         a.update(time=frame.time, step=frame.step)
         for k in self.series:
             self._rows[k].append(a[k])
-        self.last_fit = (drop.x[:, :2], drop.x[idx, :2], a["fit"], solid)   # drawn by the report
+        if a["theta_note"]:
+            self._notes.append(f"step {frame.step}: {a['theta_note']}")
+        self.last_fit = (drop.x[:, :2], a["points"], a["fit"], solid)   # drawn by the report
 
     def _conclude(self):
         for k, v in self._rows.items():
             self.results[k] = np.asarray(v, dtype=float)
-        sel = self.results.time >= self.t_start
+        r = self.results
+        if not np.isfinite(r.theta).any():
+            raise io.EmptySelectionError(
+                f"{self.dump_path}: no frame has a circle angle: {self._notes[-1]}; the area/base "
+                f"estimate is {np.nanmean(r.theta_area):.1f} deg (--skip-layers lowers the layers left out)")
+        sel = r.time >= self.t_start
         if not sel.any():
             raise io.EmptySelectionError(f"{self.dump_path}: no frame at t >= t_start = {self.t_start} s")
         s = {"n_frames": int(sel.sum()), "t_start": self.t_start, "plate_top": self.plate_top,
              "skip_layers": self.skip_layers}
-        for k in ("theta", "theta_left", "theta_right", "theta_mean", "theta_diff"):
-            v = self.results[k][sel]
-            v = v[np.isfinite(v)]
-            s[k] = float(v.mean()) if len(v) else float("nan")
-            s[f"{k}_std"] = float(v.std(ddof=1)) if len(v) > 1 else float("nan")
-            s[f"{k}_err"] = s[f"{k}_std"] / math.sqrt(len(v)) if len(v) > 1 else float("nan")
-        if s["n_frames"] == 1:          # one frame: the circle fit's own uncertainty
-            s["theta_err"] = float(self.results.sigma_theta[sel][0])
+        for k in ("theta", "theta_left", "theta_right", "theta_mean", "theta_diff", "theta_area"):
+            s.update(window_summary(r[k][sel], k))
+        if s["n_frames"] == 1 and np.isfinite(r.sigma_theta[sel][0]):   # one frame: the fit's own error
+            s["theta_err"] = float(r.sigma_theta[sel][0])
+        refused = int((~np.isfinite(r.theta[sel])).sum())
+        s["n_refused"] = refused
+        s["theta_note"] = (f"{refused} frame(s) without a circle angle; last: {self._notes[-1]}"
+                           if refused else "")
         try:
             self.converged()
             s["converged"] = True
         except io.NotConvergedError as exc:
             s["converged"], s["converged_note"] = False, str(exc)
-        self.results.summary = s
+        r.summary = s
 
     def converged(self, n_last=None, atol_deg=None):
         """(mean, standard error) of theta over the last ``n_last`` frames;
@@ -184,4 +238,6 @@ class SessileContactAngle(DumpAnalysis):
 
     def not_converged(self):
         s = self.results.summary
+        if not math.isfinite(s["theta"]):
+            return f"no circle angle at t >= {self.t_start} s: {s['theta_note']}"
         return None if s["converged"] else s["converged_note"]

@@ -5,16 +5,20 @@ Per frame :class:`TubeMeniscus`
 1. takes the liquid column (largest connected piece) and, for each x-column bin of width
    ``bin_width`` (default L0) between the inner wall surfaces minus ``skip_layers`` L0 on
    each side (Sec. 5.1: "the first three layers of liquid particles adjacent to the solid
-   wall are neglected"), its highest particle: the meniscus;
-2. fits a circle to those points (a polynomial y(x) of degree ``poly_deg`` is the
-   fallback, and is always reported as ``theta_*_poly``). The particle centres lie half a
-   spacing inside the free surface, so the fitted radius is corrected by L0 / 2 toward
-   the liquid (``radius_offset``);
+   wall are neglected"), its highest particle; a circle through them, moved L0 / 2 out to
+   the free surface, is the provisional meniscus;
+2. finds the free surface itself in vertical strips one spacing apart across the same
+   width: the equal-area (Gibbs) height of the particles' area m / rho above a line a few
+   spacings under the provisional meniscus (:func:`pylib.core.surface.strip_extent`: no
+   picking of top particles, no half-spacing offset, unbiased whatever the lattice's phase
+   or jitter), and fits a circle to it, twice (a polynomial y(x) of degree ``poly_deg`` is
+   the fallback, and is always reported as ``theta_*_poly``);
 3. the contact angle on each wall is the angle between the tangent to the meniscus at the
    wall and the wall, inside the liquid (Fig. 5.1): 90 deg for a flat meniscus, below 90
-   for a wetting one (for which cos(theta) = W / 2R);
+   for a wetting one (for which cos(theta) = W / 2R); a circle that falls short of a wall
+   by less than a spacing meets it tangentially (0 or 180 deg);
 4. the contact-line height is the height of that surface circle at the walls (of the
-   polynomial plus ``height_offset`` = L0 / 2 when it is the fallback).
+   polynomial when it is the fallback).
 
 After the frame loop the contact-line speed ``v_t`` is the time derivative of the mean
 contact-line height, from a local straight-line fit over ``window`` frames
@@ -34,7 +38,7 @@ import numpy as np
 
 from .. import io
 from ..core import fit as fitting
-from ..core import geometry
+from ..core import geometry, surface
 from ..core.stats import smoothed_histogram
 from .base import DumpAnalysis
 
@@ -89,19 +93,23 @@ def meniscus_angles(points, x_left: float, x_right: float, L0: float, poly_deg: 
     poly = geometry.fit_polynomial(p[:, 0], p[:, 1], poly_deg)
     for side, wall in walls.items():
         out[f"theta_{side}_poly"] = geometry.polynomial_wall_angle(poly, wall)
-    method = "circle"
+    method, liquid_outside = "circle", False
     try:
         centres = geometry.fit_circle(p)                # through the particle centres
         order = np.argsort(p[:, 0])
         liquid_outside = centres.yc > np.interp(centres.xc, p[order, 0], p[order, 1])  # concave
-        surface = dataclasses.replace(centres, R=centres.R - dr if liquid_outside else centres.R + dr)
+        circle = dataclasses.replace(centres, R=centres.R - dr if liquid_outside else centres.R + dr)
         for side, wall in walls.items():
-            hit = geometry.circle_wall_intersection(surface, wall, ends[side])
-            if hit is None:
+            hit = geometry.circle_wall_intersection(circle, wall, ends[side])
+            if hit is None and abs(wall.pos - circle.xc) - circle.R < L0:   # touches the wall
+                hit = np.array([wall.pos, circle.yc])
+                out[f"theta_{side}"] = 0.0 if liquid_outside else 180.0
+            elif hit is None:
                 raise ValueError("the fitted circle misses a wall")
-            out[f"theta_{side}"] = geometry.circle_wall_angle(surface, wall, ends[side])
+            else:
+                out[f"theta_{side}"] = geometry.circle_wall_angle(circle, wall, ends[side])
             out[f"h_{side}"] = float(hit[1])
-        out["R"], out["rms"] = surface.R, centres.rms
+        out["R"], out["rms"] = circle.R, centres.rms
     except (ValueError, np.linalg.LinAlgError, TypeError):
         method = "poly"
         for side, wall in walls.items():
@@ -111,7 +119,50 @@ def meniscus_angles(points, x_left: float, x_right: float, L0: float, poly_deg: 
     out["method"] = method
     out["theta_mean"] = 0.5 * (out["theta_left"] + out["theta_right"])
     out["h_cl"] = 0.5 * (out["h_left"] + out["h_right"])
+    out["fit"] = circle if method == "circle" else poly
+    out["concave"] = method == "circle" and liquid_outside
     return out
+
+
+def meniscus_surface(liquid_xy, area, x_left: float, x_right: float, L0: float, height,
+                     skip_layers: float = 3, depth: float = 1.0) -> np.ndarray:
+    """The equal-area free surface (n, 2) in vertical strips one spacing apart, their lateral
+    weights cut ``skip_layers`` spacings from the walls (the layers left out never enter),
+    each started ``depth`` spacings under the provisional meniscus ``height(x)``."""
+    xy = np.asarray(liquid_xy, dtype=float)[:, :2]
+    lo, hi = x_left + skip_layers * L0, x_right - skip_layers * L0
+    xs = np.arange(lo + 0.5 * L0, hi, L0)
+    y0 = np.array([height(x) for x in xs]) - depth * L0
+    points = []
+    for x, y in zip(xs, y0):
+        band = (np.abs(xy[:, 0] - x) < L0) & (xy[:, 1] > y - L0)
+        # across the upward strip (direction +y) the offset is -(x_i - x): cut it at the skip bands
+        ext = surface.strip_extent(xy[band], area[band], (x, y), (0.0, 1.0), L0, side_limits=(x - hi, x - lo))
+        points.append((x, y + ext))
+    return np.array(points)
+
+
+def meniscus(liquid_xy, area, x_left: float, x_right: float, L0: float, skip_layers: float = 3,
+             poly_deg: int = 2, bin_width=None, rounds: int = 2) -> dict:
+    """The meniscus of a liquid column (module doc, steps 1-4): angles, heights, the fit."""
+    xy = np.asarray(liquid_xy, dtype=float)[:, :2]
+    area = np.broadcast_to(np.asarray(area, dtype=float), (len(xy),))
+    idx = meniscus_points(xy, x_left, x_right, L0, skip_layers, bin_width)
+    out = meniscus_angles(xy[idx], x_left, x_right, L0, poly_deg)
+    for _ in range(rounds):
+        pts = meniscus_surface(xy, area, x_left, x_right, L0, _height_of(out), skip_layers)
+        out = meniscus_angles(pts, x_left, x_right, L0, poly_deg, radius_offset=0.0, height_offset=0.0)
+    return out
+
+
+def _height_of(angles: dict):
+    """y(x) of the meniscus of :func:`meniscus_angles`: its circle's lower arc when it is
+    concave (centre above), the upper arc when convex, or the polynomial."""
+    fit = angles["fit"]
+    if angles["method"] == "poly":
+        return fit
+    sign = -1.0 if angles["concave"] else 1.0
+    return lambda x: fit.yc + sign * math.sqrt(max(fit.R ** 2 - (x - fit.xc) ** 2, 0.0))
 
 
 class TubeMeniscus(DumpAnalysis):
@@ -134,6 +185,7 @@ class TubeMeniscus(DumpAnalysis):
     help = "capillary tube: dynamic contact angles, v_t, Ca, power-law histogram"
     needs_velocity = True
     columns = ()
+    optional_columns = ("c_rho",)
 
     def __init__(self, dump, theta_s=None, window: int = 5, bin_width=None, poly_deg: int = 2,
                  link: float = 1.5, t_start: float = 0.0, meta=None, theta_s_from=None, **kwargs):
@@ -164,9 +216,8 @@ class TubeMeniscus(DumpAnalysis):
     def _analyse(self, frame):
         liq = self.liquid(frame)
         col = liq.select(geometry.largest_cluster(liq.x, self.link * self.L0))
-        xy = col.x[:, :2]
-        idx = meniscus_points(xy, self.x_left, self.x_right, self.L0, self.skip_layers, self.bin_width)
-        a = meniscus_angles(xy[idx], self.x_left, self.x_right, self.L0, self.poly_deg)
+        a = meniscus(col.x, self.areas(col), self.x_left, self.x_right, self.L0, self.skip_layers,
+                     self.poly_deg, self.bin_width)
         sub = frame.types == self.substrate_type if self.substrate_type is not None else None
         a.update(time=frame.time, step=frame.step,
                  substrate_y=float(frame.x[sub, 1].mean()) if sub is not None and sub.any() else float("nan"))

@@ -16,19 +16,24 @@ def write(a, outdir: str) -> dict:
              "summary": write_json(f"{outdir}/sessile_summary.json", res.summary)}
     files["angles_png"] = plots.series(f"{outdir}/sessile_angles.png", res.time,
                                        {"circle": res.theta, "left": res.theta_left,
-                                        "right": res.theta_right}, "contact angle [deg]")
+                                        "right": res.theta_right, "area/base": res.theta_area},
+                                       "contact angle [deg]")
     xy, surf, fit, solid = a.last_fit
     fig, ax = plots.figure(size=(6.0, 4.0))
     if solid is not None:
         plots.particles(ax, solid, s=1.0, color="0.3")
     plots.particles(ax, xy, s=1.0, color="tab:blue")
-    ax.plot(surf[:, 0] * plots.MM, surf[:, 1] * plots.MM, "r.", ms=3, label="fitted surface")
-    phi = np.linspace(0, 2 * math.pi, 400)
-    cx, cy = fit.xc + fit.R * np.cos(phi), fit.yc + fit.R * np.sin(phi)
-    keep = cy >= a.plate_top
-    ax.plot(cx[keep] * plots.MM, cy[keep] * plots.MM, "k.", ms=1,
-            label=f"circle, theta = {res.theta[-1]:.1f} deg")
+    ax.plot(surf[:, 0] * plots.MM, surf[:, 1] * plots.MM, "r.", ms=3, label="equal-area surface")
+    if fit is not None:
+        phi = np.linspace(0, 2 * math.pi, 400)
+        cx, cy = fit.xc + fit.R * np.cos(phi), fit.yc + fit.R * np.sin(phi)
+        keep = cy >= a.plate_top
+        ax.plot(cx[keep] * plots.MM, cy[keep] * plots.MM, "k.", ms=1,
+                label=f"circle, theta = {res.theta[-1]:.1f} deg")
     ax.axhline(a.plate_top * plots.MM, color="k", lw=0.8)
+    ax.axhline((a.plate_top + a.skip_layers * a.L0) * plots.MM, color="0.6", lw=0.6, ls=":",
+               label=f"{a.skip_layers:g} layers left out")
+    ax.set_title(f"area/base estimate {res.theta_area[-1]:.1f} deg", fontsize=9)
     ax.legend(fontsize=8)
     files["fit_png"] = plots.save(fig, f"{outdir}/sessile_fit.png")
     return files
@@ -36,6 +41,8 @@ def write(a, outdir: str) -> dict:
 
 def summary_line(a) -> str:
     s = a.results.summary
-    return (f"sessile: theta = {s['theta']:.2f} +- {s['theta_err']:.2g} deg (left "
-            f"{s['theta_left']:.2f}, right {s['theta_right']:.2f}, diff {s['theta_diff']:.2g}) "
-            f"over {s['n_frames']} frames" + ("" if s["converged"] else " (NOT converged)"))
+    refused = f", {s['n_refused']} frame(s) without a circle (thin drop)" if s["n_refused"] else ""
+    return (f"sessile: theta = {s['theta']:.2f} +- {s['theta_err']:.2g} deg (circle; left "
+            f"{s['theta_left']:.2f}, right {s['theta_right']:.2f}, diff {s['theta_diff']:.2g}), "
+            f"area/base {s['theta_area']:.2f} deg, over {s['n_frames']} frames{refused}"
+            + ("" if s["converged"] else " (NOT converged)"))

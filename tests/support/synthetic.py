@@ -28,3 +28,50 @@ def make_droplet_run(tmp_path, gamma=0.3, R=25 * L0, columns=None, frames=None):
     io.write_dump(str(tmp_path / "droplet.dump"), frames or droplet_frames(gamma, R),
                   (-1e-3, -1e-3, -L0 / 2), (1e-3, 1e-3, L0 / 2), boundary="ff ff pp", **kw)
     return tmp_path
+
+
+def sessile_cap(theta_deg, n_across, spacing=L0, jitter=0.15, seed=0, plate_top=0.0):
+    """A 2D sessile cap of contact angle ``theta_deg`` whose base is ``n_across`` spacings
+    wide: the square-lattice sites (rows at plate_top + (k + 1/2) spacing, as the layers sit
+    on a plate; a random horizontal phase) inside the circle, each jittered by a normal
+    ``jitter`` x spacing; and 4 plate rows below.  Returns (liquid (n, 2), plate (m, 2))."""
+    th = np.radians(theta_deg)
+    a = 0.5 * n_across * spacing
+    R = a / np.sin(th)
+    yc = plate_top - R * np.cos(th)
+    half = R if theta_deg > 90 else a
+    rng = np.random.default_rng(seed)
+    xs = rng.uniform(0, spacing) + np.arange(-int(half / spacing) - 3, int(half / spacing) + 4) * spacing
+    ys = plate_top + (np.arange(int((yc + R - plate_top) / spacing) + 2) + 0.5) * spacing
+    X, Y = (g.ravel() for g in np.meshgrid(xs, ys))
+    inside = np.hypot(X, Y - yc) <= R
+    liquid = np.column_stack([X[inside], Y[inside]]) + rng.normal(0, jitter * spacing, (inside.sum(), 2))
+    px = np.arange(-int(half / spacing) - 8, int(half / spacing) + 9) * spacing
+    plate = np.array([(x, plate_top - (k + 0.5) * spacing) for k in range(4) for x in px])
+    return liquid, plate
+
+
+def make_sessile_run(tmp_path, frames_xy, spacing=L0, skip_layers=3):
+    """meta.json + sessile.dump (the deck's columns) of (liquid, plate) frames 1 ms apart;
+    frames with fewer particles are padded with particles of type 3 (neither liquid nor
+    solid) in a row under the plate, so that every frame has the same count."""
+    meta = {"scene": "sessile", "L0": spacing, "h": 3 * spacing, "rho0": 1000.0, "dt": 1e-6,
+            "m0": 1000.0 * spacing ** 2, "liquid_types": [1], "solid_types": [2], "plate_top": 0.0,
+            "skip_layers": skip_layers, "alpha1": 5.42e-4, "alpha2": 5e-4, "eta": 0.04, "gamma": 0.28}
+    io.write_meta(str(tmp_path), meta)
+    frames = []
+    total = max(len(liq) + len(plate) for liq, plate in frames_xy)
+    for step, (liq, plate) in enumerate(frames_xy):
+        pad = total - len(liq) - len(plate)
+        spare = np.column_stack([np.arange(pad) * spacing, np.full(pad, -4.0 * spacing)])
+        xy = np.vstack([liq, plate, spare])
+        n = len(xy)
+        frames.append({"step": 1000 * step, "pos": np.column_stack([xy, np.zeros(n)]), "vel": np.zeros((n, 3)),
+                       "type": np.r_[np.ones(len(liq)), 2 * np.ones(len(plate)), 3 * np.ones(pad)],
+                       "c_rho": np.full(n, 1000.0), "v_P": np.zeros(n)})
+    xmax = max(np.abs(f["pos"][:, 0]).max() for f in frames) + spacing
+    ymax = max(f["pos"][:, 1].max() for f in frames) + spacing
+    path = str(tmp_path / "sessile.dump")
+    io.write_dump(path, frames, (-xmax, -5 * spacing, -spacing / 2), (xmax, ymax, spacing / 2),
+                  boundary="ff ff pp")
+    return path

@@ -35,12 +35,15 @@ def circle_of(theta, y_wall):
     return 0.5 * (XL + XR), y_wall + math.copysign(math.sqrt(R ** 2 - (W / 2) ** 2), c), R
 
 
-def column(theta, y_wall, noise=0.05, seed=0, depth=30):
+def column(theta, y_wall, noise=0.05, seed=0, depth=30, random_phase=False):
     """A jittered square lattice filling the liquid below the meniscus, ``depth`` rows deep
-    (area L0^2 per particle: the surface is ~L0/2 beyond the outer centres)."""
+    (area L0^2 per particle: the surface is ~L0/2 beyond the outer centres); with
+    ``random_phase`` the lattice is shifted by a random fraction of a spacing in x and y."""
     rng = np.random.default_rng(seed)
-    xs = XL + (np.arange(NCOL) + 0.5) * L0
-    ys = y_wall + (np.arange(-depth, 40) + 0.5) * L0
+    dx, dy = rng.uniform(-0.5, 0.5, 2) * L0 if random_phase else (0.0, 0.0)
+    xs = XL + (np.arange(-1, NCOL + 1) + 0.5) * L0 + dx
+    xs = xs[(xs > XL) & (xs < XR)]
+    ys = y_wall + (np.arange(-depth, 60) + 0.5) * L0 + dy
     X, Y = (a.ravel() for a in np.meshgrid(xs, ys))
     circ = circle_of(theta, y_wall)
     if circ is None:
@@ -93,6 +96,24 @@ def test_meniscus_angle_within_2_degrees(tmp_path, theta):
     assert r.h_cl[0] == pytest.approx(1e-3, abs=1.0 * L0)         # contact-line height
     if abs(theta - 90) <= 20:                  # the degree-2 polynomial, for flat-ish menisci
         assert r.theta_left_poly[0] == pytest.approx(theta, abs=2.0)
+
+
+@pytest.mark.parametrize("theta", [15.0, 20.0, 30.0, 45.0, 60.0, 90.0, 120.0, 150.0, 165.0])
+@pytest.mark.parametrize("noise", [0.0, 0.2])
+def test_meniscus_angle_unbiased_over_lattice_phases_down_to_low_angles(theta, noise):
+    """16 menisci on lattices of random phase (and jitter): the mean angle within 1 deg of
+    the true one down to 15 deg and up to 165 deg.  One frame scatters by the lattice: a
+    meniscus flat over many columns sits anywhere within one spacing of its top particles,
+    so in a 54-spacing tube a frame's angle has a standard deviation of 1-2 deg (below 2.5;
+    the time averages of the tube analyses average it out)."""
+    err = []
+    for seed in range(16):
+        liq = column(theta, 1e-3, noise=noise, seed=1000 + seed, random_phase=True)
+        a = tube.meniscus(liq, L0 * L0, XL, XR, L0)
+        assert a["method"] == "circle"
+        err.append(a["theta_mean"] - theta)
+    assert abs(np.mean(err)) < 1.0, err
+    assert np.std(err) < 2.5, err
 
 
 def test_polynomial_meniscus_angle_and_fallback():
