@@ -11,12 +11,13 @@ absolute numbers depend on the machine).  Not a test: the machine is noisy.
 from __future__ import annotations
 
 import argparse
-import csv
 import os
 import re
 import statistics
 import subprocess
 import sys
+
+from tables import write_rows
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECK = os.path.join(ROOT, "bench", "box.lmp")
@@ -83,17 +84,13 @@ def main(argv=None):
         r["parallel_efficiency"] = serial["time_s"] / (r["ranks"] * r["time_s"])
     os.makedirs(a.out, exist_ok=True)
     tag = "smoke_" if a.smoke else ""
-    with open(os.path.join(a.out, f"{tag}results.csv"), "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    with open(os.path.join(a.out, f"{tag}results.md"), "w") as fh:
-        fh.write(f"# capsph benchmark ({rows[0]['atoms']} particles, {a.steps} steps, median of {a.repeats})\n\n")
-        fh.write("| ranks | case | particle-steps/s | ns per pair | time vs LAMMPS sph/taitwater at equal reach | parallel efficiency |\n")
-        fh.write("|---|---|---|---|---|---|\n")
-        for r in rows:
-            fh.write(f"| {r['ranks']} | {r['case']} | {r['particle_steps_per_s']:.4g} | {r['ns_per_pair']:.3g} | "
-                     f"{r['time_vs_baseline']:.2f} | {r['parallel_efficiency']:.2f} |\n")
+    write_rows(os.path.join(a.out, f"{tag}results.csv"), os.path.join(a.out, f"{tag}results.md"), rows, [
+        ("ranks", lambda r: f"{r['ranks']}"), ("case", lambda r: r["case"]),
+        ("particle-steps/s", lambda r: f"{r['particle_steps_per_s']:.4g}"),
+        ("ns per pair", lambda r: f"{r['ns_per_pair']:.3g}"),
+        ("time vs LAMMPS sph/taitwater at equal reach", lambda r: f"{r['time_vs_baseline']:.2f}"),
+        ("parallel efficiency", lambda r: f"{r['parallel_efficiency']:.2f}")],
+        title=f"# capsph benchmark ({rows[0]['atoms']} particles, {a.steps} steps, median of {a.repeats})")
     print(f"wrote {os.path.join(a.out, tag + 'results.md')}")
     return 0
 

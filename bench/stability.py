@@ -23,6 +23,8 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+from tables import write_rows
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLUGIN = os.path.join(ROOT, "build", "capsph.so")
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
@@ -30,28 +32,20 @@ BASE = {"L0": 5e-5, "tequil": 0.004, "duration": 0.002, "nframes": 10, "U": 0.02
         "direction": "advancing", "etastar": 0.003}
 ETA_PER_AV = 0.040 / 0.225      # Pa s per unit alpha near the default (docs/calibration.md)
 
-# (name, parameter, value shown, variables over BASE, expectation)
-CASES = [
-    ("base", "-", "defaults", {}, "inside"),
-    ("Ca_1e-6", "Ca", "1e-6 (U = 7 um/s)", {"U": 7e-6}, "inside"),
-    ("Ca_1e-1", "Ca", "1e-1 (U = 0.7 m/s)", {"U": 0.7}, "inside"),
-    ("eta_0.017", "eta (Pa s)", "0.017 (av 0.07)", {"av": 0.07}, "inside"),
-    ("eta_0.013", "eta (Pa s)", "0.013 (av 0.05)", {"av": 0.05}, "outside"),
-    ("eta_0.185", "eta (Pa s)", "0.185 (av 0.9)", {"av": 0.9}, "inside"),
-    ("etastar_0", "eta* (Pa s)", "0", {"etastar": 0.0}, "inside"),
-    ("etastar_0.15", "eta* (Pa s)", "0.15 (IVF number 0.096)", {"etastar": 0.15}, "inside"),
-    ("etastar_0.25", "eta* (Pa s)", "0.25 (IVF number 0.16)", {"etastar": 0.25}, "outside"),
-    ("etastar_1", "eta* (Pa s)", "1.0 (IVF number 0.64)", {"etastar": 1.0}, "outside"),
-    ("alpha2_0", "alpha2 (J)", "0", {"alpha2": 0.0}, "inside"),
-    ("alpha2_7e-4", "alpha2 (J)", "7e-4", {"alpha2": 7e-4}, "inside"),
-    ("dt_0.97", "dt / CFL limit", "0.97", {"dtfac": 0.97}, "inside"),
-    ("dt_2.0", "dt / CFL limit", "2.0", {"dtfac": 2.0}, "outside"),
-    ("dt_4.0", "dt / CFL limit", "4.0", {"dtfac": 4.0}, "outside"),
-    ("c_10", "c (m/s)", "10", {"c": 10.0}, "outside"),
-    ("c_3", "c (m/s)", "3 (thesis)", {"c": 3.0}, "outside"),
-    ("c_1", "c (m/s)", "1", {"c": 1.0}, "outside"),
-    ("c_84", "c (m/s)", "84 (2x default)", {"c": 84.0}, "inside"),
-]
+CASES_FILE = os.path.join(ROOT, "bench", "stability_cases.csv")
+
+
+def read_cases(path: str = CASES_FILE) -> list:
+    """The cases (name, parameter, value shown, variables over BASE, expectation) of
+    bench/stability_cases.csv, whose variables are written ``name=value;name=value``."""
+    with open(path) as fh:
+        rows = list(csv.DictReader(fh))
+    return [(r["name"], r["parameter"], r["value"],
+             {k: float(v) for k, v in (kv.split("=") for kv in r["variables"].split(";") if kv)},
+             r["expected"]) for r in rows]
+
+
+CASES = read_cases()
 
 
 def thermo_rows(out: str) -> list:
@@ -120,17 +114,13 @@ def main(argv=None) -> int:
         r["ke_end_over_base"] = r["ke_end"] / ke0 if ke0 else float("nan")
     data = os.path.join(ROOT, "docs", "data")
     os.makedirs(data, exist_ok=True)
-    with open(os.path.join(data, "stability.csv"), "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    with open(os.path.join(data, "stability.md"), "w") as fh:
-        fh.write("| parameter | value | expected | result | max rho/rho0 | min rho/rho0 | KE end / base | message |\n")
-        fh.write("|---|---|---|---|---|---|---|---|\n")
-        for r in rows:
-            msg = r["message"].replace("|", "/")
-            fh.write(f"| {r['parameter']} | {r['value']} | {r['expected']} | {r['status']} | "
-                     f"{r['max_rho_over_rho0']:.3f} | {r['min_rho_over_rho0']:.3f} | {r['ke_end_over_base']:.3g} | {msg} |\n")
+    write_rows(os.path.join(data, "stability.csv"), os.path.join(data, "stability.md"), rows, [
+        ("parameter", lambda r: r["parameter"]), ("value", lambda r: r["value"]),
+        ("expected", lambda r: r["expected"]), ("result", lambda r: r["status"]),
+        ("max rho/rho0", lambda r: f"{r['max_rho_over_rho0']:.3f}"),
+        ("min rho/rho0", lambda r: f"{r['min_rho_over_rho0']:.3f}"),
+        ("KE end / base", lambda r: f"{r['ke_end_over_base']:.3g}"),
+        ("message", lambda r: r["message"].replace("|", "/"))])
     print(f"wrote {data}/stability.csv and stability.md")
     return 0
 

@@ -47,6 +47,20 @@ def series(path: str, t, curves: dict, ylabel: str, title: str = "", logy: bool 
     return save(fig, path)
 
 
+def lines(path: str, curves, xlabel: str, ylabel: str, size=(5.5, 4.2), hline=None,
+          legend_size: int = 8) -> str:
+    """Curves ``(x, y, format, keywords)`` on one axis (an optional dashed ``hline``)."""
+    fig, ax = figure(size=size)
+    for x, y, fmt, kw in curves:
+        ax.plot(x, y, fmt, **kw)
+    if hline is not None:
+        ax.axhline(hline, color="k", ls="--", lw=0.8)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=legend_size)
+    return save(fig, path)
+
+
 def particles(ax, xy, values=None, label: str = "", cmap: str = "viridis", s: float = 2.0,
               color="0.6"):
     """Scatter of particles (mm), coloured by ``values`` with a colour bar if given."""

@@ -16,8 +16,6 @@ import glob
 import json
 import os
 
-import numpy as np
-
 from .. import io, report
 from ..io import write_csv, write_json
 from ..measure import analyse
@@ -94,16 +92,13 @@ def plot_rupture_map(path: str, rows) -> str:
 
 
 def plot_transfer(path: str, rows) -> str:
-    fig, ax = plots.figure(size=(5.5, 4.2))
+    curves = []
     for k, U in enumerate(sorted({r["U"] for r in rows})):
         sel = sorted((r for r in rows if r["U"] == U and r["omega"] is not None), key=lambda r: r["theta_bottom"])
-        ax.plot([r["theta_bottom"] - r["theta_top"] for r in sel], [r["omega"] for r in sel], "o-",
-                color=f"C{k}", label=f"U = {U * 1e3:g} mm/s")
-    ax.axhline(0.5, color="k", ls="--", lw=0.8)
-    ax.set_xlabel("theta_bottom - theta_top [deg]")
-    ax.set_ylabel("transfer ratio omega (top / all)")
-    ax.legend(fontsize=8)
-    return plots.save(fig, path)
+        curves.append(([r["theta_bottom"] - r["theta_top"] for r in sel], [r["omega"] for r in sel], "o-",
+                       {"color": f"C{k}", "label": f"U = {U * 1e3:g} mm/s"}))
+    return plots.lines(path, curves, "theta_bottom - theta_top [deg]", "transfer ratio omega (top / all)",
+                       hline=0.5)
 
 
 def summary_line(files) -> str:

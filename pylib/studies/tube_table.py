@@ -195,15 +195,13 @@ def plot_angles_vs_ca(path: str, rows, static) -> str:
 
 
 def plot_angles_vs_time(path: str, runs) -> str:
-    fig, ax = plots.figure(size=(6.0, 4.0))
+    curves = []
     for d in runs:
         rows = read_csv(os.path.join(d, "analysis", "tube_meniscus.csv"))
-        ax.plot(np.asarray(rows["time"], float) * plots.MS, rows["theta_mean"], ".-", ms=2,
-                label=os.path.basename(d))
-    ax.set_xlabel("t [ms]")
-    ax.set_ylabel("contact angle (both walls) [deg]")
-    ax.legend(fontsize=7)
-    return plots.save(fig, path)
+        curves.append((np.asarray(rows["time"], float) * plots.MS, rows["theta_mean"], ".-",
+                       {"ms": 2, "label": os.path.basename(d)}))
+    return plots.lines(path, curves, "t [ms]", "contact angle (both walls) [deg]", size=(6.0, 4.0),
+                       legend_size=7)
 
 
 def summary_line(files) -> str:

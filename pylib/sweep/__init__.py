@@ -12,10 +12,10 @@ folders, scheduling, the mpi4py mode and collection are described in docs/sweeps
 """
 from .collect import (add_summary, analyse_case, analysis_cache_path, analysis_label, case_row,
                       collect, flatten, write_table)
-from .definition import (BUILTIN_DIR, DEFAULT_ROOT, ROOT, Case, Sweep, SweepError, builtin_sweeps,
-                         check_distinct, definition_path, expand_variables, fill_placeholders,
-                         format_result_dir, grid_points, lammps_value, load_sweep, make_cases, slug,
-                         sweep_from_dict, varying_names)
+from .cli import builtin_sweeps, definition_path, load_sweep, parse_assignment
+from .definition import (BUILTIN_DIR, DEFAULT_ROOT, ROOT, Case, Sweep, SweepError, check_distinct,
+                         expand_variables, fill_placeholders, format_result_dir, grid_points,
+                         lammps_value, make_cases, slug, sweep_from_dict, varying_names)
 from .launch import (MPI_ENV, CaseResult, failure_message, first_error, format_duration,
                      library_args, lmp_command, run_case_library, run_case_subprocess)
 from .mpi import mpi_rounds, run_mpi4py_mode

@@ -19,7 +19,7 @@ import time
 from dataclasses import dataclass
 
 from .definition import ROOT, Case
-from .status import DONE, LOG, STDOUT, write_status
+from .status import LOG, STDOUT, write_status
 
 MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
            "OMPI_MCA_rmaps_base_oversubscribe": "1"}

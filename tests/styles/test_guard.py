@@ -17,6 +17,13 @@ def with_extra(tmp_path, text, **variables):
     return run_lmp(PATCH, v)
 
 
+def stop_message(tmp_path, text, **variables):
+    """The ERROR line with which the patch deck plus ``text`` stops."""
+    with pytest.raises(LammpsError) as err:
+        with_extra(tmp_path, text, **variables)
+    return err.value.message
+
+
 def test_dtlimit_matches_equations(tmp_path):
     """At step 0 of a patch moving at 0.5 m/s: dt_cfl = 0.25 h/(c + 0.5), dt_visc =
     0.125 h^2/nu for the nu given, dt_ivf = 0.1 m / (2 eta*) (2D); dt_limit is their minimum."""
@@ -73,23 +80,19 @@ thermo_style custom step dt c_lim f_guard[3]
 
 
 def test_density_jump_stops_with_particle_and_step(tmp_path):
-    with pytest.raises(LammpsError) as err:
-        with_extra(tmp_path, """
+    msg = stop_message(tmp_path, """
 set atom 17 sph/rho 1900.0
 fix guard liquid sph/guard 1
 """)
-    msg = err.value.message
     assert "particle 17" in msg and "density outside the limit" in msg and "at step 0" in msg
 
 
 def test_particle_leaving_the_box_stops_the_run(tmp_path):
-    with pytest.raises(LammpsError) as err:
-        with_extra(tmp_path, """
+    msg = stop_message(tmp_path, """
 velocity liquid set NULL NULL 0.0
 set atom 5 vx 2000.0
 fix guard liquid sph/guard 1
 """)
-    msg = err.value.message
     assert "particle 5" in msg and "about to leave the box" in msg
 
 
@@ -97,23 +100,19 @@ def test_particle_out_between_checks_is_named_not_lost(tmp_path):
     """With checks only every 1000 steps a particle can cross a non-periodic face between
     two of them; the guard names it at the reneighbouring before the exchange would delete
     it, instead of LAMMPS's bare 'Lost atoms' at the next thermo output."""
-    with pytest.raises(LammpsError) as err:
-        with_extra(tmp_path, """
+    msg = stop_message(tmp_path, """
 velocity liquid set NULL NULL 0.0
 set atom 5 vx 300.0
 fix guard liquid sph/guard 1000
 """)
-    msg = err.value.message
     assert "particle 5" in msg and "has left the box" in msg and "Lost atoms" not in msg
 
 
 def test_nonfinite_state_stops_the_run(tmp_path):
-    with pytest.raises(LammpsError) as err:
-        with_extra(tmp_path, """
+    msg = stop_message(tmp_path, """
 set atom 9 sph/rho 1.0e400
 fix guard liquid sph/guard 1
 """)
-    msg = err.value.message
     assert "particle 9 has a non-finite position, velocity or density" in msg
 
 

@@ -155,30 +155,32 @@ def ipf(x, types, box, h, alpha, C=0.0, D=6e-4, h1=0.5, h2=1.5):
     return f, e, vir
 
 
+def coefficient_pairs(x, types, box, coeff, within):
+    """The pairs whose type pair has coefficients ``cf`` and ``within(r, cf)``: (a, b, r, d, cf)."""
+    i, j, d = pairs(x, box)
+    r = np.linalg.norm(d, axis=1)
+    for p in range(len(i)):
+        a, b = i[p], j[p]
+        cf = coeff.get((min(types[a], types[b]), max(types[a], types[b])))
+        if cf is not None and within(r[p], cf):
+            yield a, b, r[p], d[p], cf
+
+
 def wall(x, types, mass, box, coeff):
     """sph/wall: coeff[(ti,tj)] = (K, beta_w, h_w).  Forces, energy, virial."""
     n = len(x)
     f = np.zeros((n, 3))
     e = 0.0
     vir = np.zeros(6)
-    i, j, d = pairs(x, box)
-    r = np.linalg.norm(d, axis=1)
-    for p in range(len(i)):
-        a, b = i[p], j[p]
-        key = (min(types[a], types[b]), max(types[a], types[b]))
-        cf = coeff.get(key)
-        if cf is None or r[p] >= 2 * cf[2]:
-            continue
-        K, bw, hw = cf
+    for a, b, r, dd, (K, bw, hw) in coefficient_pairs(x, types, box, coeff, lambda r, cf: r < 2 * cf[2]):
         ma, mb = mass[types[a]], mass[types[b]]
         mu = 2 * ma * mb / (ma + mb)
-        q = r[p] / hw
-        fpair = mu * K / bw * float(mk_wt(q)) / r[p] ** 2
-        f[a] += fpair * d[p]
-        f[b] -= fpair * d[p]
+        q = r / hw
+        fpair = mu * K / bw * float(mk_wt(q)) / r ** 2
+        f[a] += fpair * dd
+        f[b] -= fpair * dd
         e += mu * K / bw * float(mk_potential(q)[0])
-        vir += fpair * np.array([d[p, 0] ** 2, d[p, 1] ** 2, d[p, 2] ** 2,
-                                 d[p, 0] * d[p, 1], d[p, 0] * d[p, 2], d[p, 1] * d[p, 2]])
+        vir += fpair * np.array([dd[0] ** 2, dd[1] ** 2, dd[2] ** 2, dd[0] * dd[1], dd[0] * dd[2], dd[1] * dd[2]])
     return f, e, vir
 
 
@@ -187,20 +189,11 @@ def ivf(x, v, types, box, coeff, dim=2):
     n = len(x)
     f = np.zeros((n, 3))
     vir = np.zeros(6)
-    i, j, d = pairs(x, box)
-    r = np.linalg.norm(d, axis=1)
-    for p in range(len(i)):
-        a, b = i[p], j[p]
-        key = (min(types[a], types[b]), max(types[a], types[b]))
-        cf = coeff.get(key)
-        if cf is None or r[p] > cf[0]:
-            continue
-        L0, es = cf
+    for a, b, r, dd, (L0, es) in coefficient_pairs(x, types, box, coeff, lambda r, cf: r <= cf[0]):
         S = L0 if dim == 2 else L0 * L0
         fv = -S * es / (0.5 * L0) * (v[a] - v[b])
         f[a] += fv
         f[b] -= fv
-        dd = d[p]
         vir += np.array([dd[0] * fv[0], dd[1] * fv[1], dd[2] * fv[2],
                          dd[0] * fv[1], dd[0] * fv[2], dd[1] * fv[2]])
     return f, vir
