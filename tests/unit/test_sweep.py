@@ -308,3 +308,22 @@ def test_mpi4py_mode_runs_two_cases_on_two_ranks(tmp_path):
     for case in s.cases:
         assert done_record(case)["status"] == "done"
         assert os.path.exists(case.path("ke.txt"))
+
+
+def test_analysis_params_and_the_old_analysis_args(tmp_path):
+    """analysis_params are keyword parameters of the measurement; the older command-line
+    list is converted, with a DeprecationWarning that prints the new form; a parameter the
+    measurement lacks is refused when the definition is loaded."""
+    d = {"name": "t", "deck": "inputs/sessile.in", "grid": {"alpha2": [1e-4, 2e-4]}, "analysis": "sessile"}
+    s = sweep.sweep_from_dict({**d, "analysis_params": {"t_start": 0.005}}, root=str(tmp_path))
+    assert s.analysis_params == {"t_start": 0.005}
+    with pytest.warns(DeprecationWarning, match='"analysis_params": {"t_start": 0.005}'):
+        old = sweep.sweep_from_dict({**d, "analysis_args": ["--t-start", "0.005"]}, root=str(tmp_path))
+    assert old.analysis_params == {"t_start": 0.005}
+    with pytest.raises(sweep.SweepError, match="not parameters of sessile"):
+        sweep.sweep_from_dict({**d, "analysis_params": {"window": 3}}, root=str(tmp_path))
+    with pytest.raises(sweep.SweepError, match="not options"):
+        sweep.sweep_from_dict({**d, "analysis_args": ["--no-such-option"]}, root=str(tmp_path))
+    for name in sweep.builtin_sweeps():                  # the built-ins use the new form
+        text = open(sweep.definition_path(name)).read()
+        assert "analysis_args" not in text, name
