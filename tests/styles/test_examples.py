@@ -68,7 +68,7 @@ def test_example_writes_only_into_runs_examples(name):
 def test_tait_shear_wave_decays_at_the_artificial_viscosity():
     """The shear wave loses > 80% of its amplitude in 600 steps; the viscosity measured from
     the decay after the start-up transient is 0.2-1.0 x the 2D estimate alpha c h / 8
-    (as in tests/test_tait.py), and the total momentum stays zero (< 1e-15 kg m/s per m)."""
+    (as in tests/styles/test_tait.py), and the total momentum stays zero (< 1e-15 kg m/s per m)."""
     _, r = run_example("pair_sph_tait")
     assert 0.0 < r["amp_ratio"] < 0.2
     assert 0.2 < r["nu_ratio"] < 1.0

@@ -1,5 +1,5 @@
 """Each style against the independent numpy implementation of MODEL.md's equations
-(tests/reference_model.py), on a fixed mixed liquid/solid configuration:
+(tests/support/reference_model.py), on a fixed mixed liquid/solid configuration:
 forces, density rate, energy and virial; newton on and off; 1 and 2 MPI ranks;
 after write_restart/read_restart and write_data/read_data (LAMMPS unittest idea)."""
 import os

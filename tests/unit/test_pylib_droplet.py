@@ -1,4 +1,4 @@
-"""pylib.droplet on synthetic dumps: gamma = dP R (Eq. 4.3), roundness, profiles, errors."""
+"""pylib.measure.droplet on synthetic dumps: gamma = dP R (Eq. 4.3), roundness, profiles, errors."""
 import math
 import os
 

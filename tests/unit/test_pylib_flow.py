@@ -1,4 +1,4 @@
-"""pylib.poiseuille and pylib.channel on synthetic velocity fields of known viscosity and slip."""
+"""pylib.measure.poiseuille and pylib.measure.channel on synthetic velocity fields of known viscosity and slip."""
 import math
 import os
 
