@@ -2,17 +2,17 @@
 
 Per frame :class:`TubeMeniscus`
 
-1. takes the liquid column (largest connected piece) and, for each x-column bin of width
-   ``bin_width`` (default L0) between the inner wall surfaces minus ``skip_layers`` L0 on
-   each side (Sec. 5.1: "the first three layers of liquid particles adjacent to the solid
-   wall are neglected"), its highest particle; a circle through them, moved L0 / 2 out to
-   the free surface, is the provisional meniscus;
-2. finds the free surface itself in vertical strips one spacing apart across the same
-   width: the equal-area (Gibbs) height of the particles' area m / rho above a line a few
-   spacings under the provisional meniscus (:func:`pylib.core.surface.strip_extent`: no
-   picking of top particles, no half-spacing offset, unbiased whatever the lattice's phase
-   or jitter), and fits a circle to it, twice (a polynomial y(x) of degree ``poly_deg`` is
-   the fallback, and is always reported as ``theta_*_poly``);
+1. takes the liquid column (largest connected piece) and, between the inner wall surfaces
+   minus ``skip_layers`` L0 on each side (Sec. 5.1: "the first three layers of liquid
+   particles adjacent to the solid wall are neglected"), finds its free surface on columns
+   half a spacing apart: where the liquid indicator, the particles' areas m / rho smoothed
+   by a Wendland kernel over 1.5 spacings, is 1/2 (:func:`pylib.core.surface.indicator_heights`:
+   no picking of top particles, no half-spacing offset, the equal-area plane of a flat
+   surface whatever the lattice's phase or jitter, and blind to the layering of the liquid
+   more than 3 spacings under the surface, which moved a strip count by up to 10 deg on
+   the tube's real meniscus);
+2. fits a circle to it (a polynomial y(x) of degree ``poly_deg`` is the fallback, and is
+   always reported as ``theta_*_poly``);
 3. the contact angle on each wall is the angle between the tangent to the meniscus at the
    wall and the wall, inside the liquid (Fig. 5.1): 90 deg for a flat meniscus, below 90
    for a wetting one (for which cos(theta) = W / 2R); a circle that falls short of a wall
@@ -65,15 +65,6 @@ def contact_line_speed(t, h, window: int = 5) -> np.ndarray:
     return out
 
 
-def meniscus_points(liquid_xy, x_left: float, x_right: float, L0: float, skip_layers: float = 3,
-                    bin_width=None) -> np.ndarray:
-    """Indices of the highest liquid particle in each column bin, ``skip_layers`` L0 from the walls."""
-    lo, hi = x_left + skip_layers * L0, x_right - skip_layers * L0
-    if hi <= lo:
-        raise ValueError(f"the tube ({x_right - x_left:.3g} m) is narrower than 2 x {skip_layers} layers")
-    return geometry.topmost_per_column(liquid_xy, lo, hi, bin_width or L0)
-
-
 def meniscus_angles(points, x_left: float, x_right: float, L0: float, poly_deg: int = 2,
                     radius_offset=None, height_offset=None) -> dict:
     """Contact angles (deg) and contact-line heights of a meniscus (points: (n, 2), liquid below).
@@ -124,45 +115,31 @@ def meniscus_angles(points, x_left: float, x_right: float, L0: float, poly_deg: 
     return out
 
 
-def meniscus_surface(liquid_xy, area, x_left: float, x_right: float, L0: float, height,
-                     skip_layers: float = 3, depth: float = 1.0) -> np.ndarray:
-    """The equal-area free surface (n, 2) in vertical strips one spacing apart, their lateral
-    weights cut ``skip_layers`` spacings from the walls (the layers left out never enter),
-    each started ``depth`` spacings under the provisional meniscus ``height(x)``."""
+def meniscus_surface(liquid_xy, area, x_left: float, x_right: float, L0: float, y_top: float,
+                     skip_layers: float = 3, smoothing: float = 1.5) -> np.ndarray:
+    """The free surface (n, 2) over columns half a spacing apart between the walls minus
+    ``skip_layers`` spacings (the layers left out never enter the fit): where the liquid
+    indicator smoothed over ``smoothing`` spacings is 1/2
+    (:func:`pylib.core.surface.indicator_heights`), searched down from ``y_top``."""
     xy = np.asarray(liquid_xy, dtype=float)[:, :2]
     lo, hi = x_left + skip_layers * L0, x_right - skip_layers * L0
-    xs = np.arange(lo + 0.5 * L0, hi, L0)
-    y0 = np.array([height(x) for x in xs]) - depth * L0
-    points = []
-    for x, y in zip(xs, y0):
-        band = (np.abs(xy[:, 0] - x) < L0) & (xy[:, 1] > y - L0)
-        # across the upward strip (direction +y) the offset is -(x_i - x): cut it at the skip bands
-        ext = surface.strip_extent(xy[band], area[band], (x, y), (0.0, 1.0), L0, side_limits=(x - hi, x - lo))
-        points.append((x, y + ext))
-    return np.array(points)
+    xs = np.arange(lo, hi + 1e-9 * L0, 0.5 * L0)
+    hs = surface.indicator_heights(xy, area, xs, smoothing * L0, y_top, xy[:, 1].min(), 0.125 * L0)
+    ok = np.isfinite(hs)
+    return np.column_stack([xs[ok], hs[ok]])
 
 
 def meniscus(liquid_xy, area, x_left: float, x_right: float, L0: float, skip_layers: float = 3,
-             poly_deg: int = 2, bin_width=None, rounds: int = 2) -> dict:
+             poly_deg: int = 2, smoothing: float = 1.5) -> dict:
     """The meniscus of a liquid column (module doc, steps 1-4): angles, heights, the fit."""
     xy = np.asarray(liquid_xy, dtype=float)[:, :2]
     area = np.broadcast_to(np.asarray(area, dtype=float), (len(xy),))
-    idx = meniscus_points(xy, x_left, x_right, L0, skip_layers, bin_width)
-    out = meniscus_angles(xy[idx], x_left, x_right, L0, poly_deg)
-    for _ in range(rounds):
-        pts = meniscus_surface(xy, area, x_left, x_right, L0, _height_of(out), skip_layers)
-        out = meniscus_angles(pts, x_left, x_right, L0, poly_deg, radius_offset=0.0, height_offset=0.0)
-    return out
-
-
-def _height_of(angles: dict):
-    """y(x) of the meniscus of :func:`meniscus_angles`: its circle's lower arc when it is
-    concave (centre above), the upper arc when convex, or the polynomial."""
-    fit = angles["fit"]
-    if angles["method"] == "poly":
-        return fit
-    sign = -1.0 if angles["concave"] else 1.0
-    return lambda x: fit.yc + sign * math.sqrt(max(fit.R ** 2 - (x - fit.xc) ** 2, 0.0))
+    inner = (xy[:, 0] > x_left + skip_layers * L0) & (xy[:, 0] < x_right - skip_layers * L0)
+    if not inner.any():
+        raise io.EmptySelectionError("no liquid between the skipped layers of the two walls")
+    y_top = float(xy[inner, 1].max()) + 3.0 * smoothing * L0
+    pts = meniscus_surface(xy, area, x_left, x_right, L0, y_top, skip_layers, smoothing)
+    return meniscus_angles(pts, x_left, x_right, L0, poly_deg, radius_offset=0.0, height_offset=0.0)
 
 
 class TubeMeniscus(DumpAnalysis):
@@ -174,7 +151,8 @@ class TubeMeniscus(DumpAnalysis):
 
     Parameters: ``theta_s`` (quasi-static angle, deg, from :func:`quasi_static_angle` of a
     very slow run, or given) enables ``cos_diff``; ``window`` (frames) smooths v_t;
-    ``bin_width``, ``poly_deg``, ``link`` (L0 units, clustering), ``t_start``.
+    ``smoothing`` (L0 units, the surface's kernel), ``poly_deg``, ``link`` (L0 units,
+    clustering), ``t_start``.
 
     ``results`` per frame: ``time``, ``step``, ``theta_left``, ``theta_right``,
     ``theta_mean``, ``theta_left_poly``, ``theta_right_poly``, ``method`` ('circle'/'poly'),
@@ -187,7 +165,7 @@ class TubeMeniscus(DumpAnalysis):
     columns = ()
     optional_columns = ("c_rho",)
 
-    def __init__(self, dump, theta_s=None, window: int = 5, bin_width=None, poly_deg: int = 2,
+    def __init__(self, dump, theta_s=None, window: int = 5, smoothing: float = 1.5, poly_deg: int = 2,
                  link: float = 1.5, t_start: float = 0.0, meta=None, theta_s_from=None, **kwargs):
         super().__init__(dump, meta=meta, **kwargs)
         self.x_left = self.meta_value("x_wall_left", kind=float)
@@ -199,7 +177,7 @@ class TubeMeniscus(DumpAnalysis):
             self.theta_s_source = dict(quasi_static_angle(self.source(theta_s_from), t_start=t_start),
                                        run_dir=theta_s_from)
             theta_s = self.theta_s_source["theta_mean"]
-        self.theta_s, self.window, self.bin_width = theta_s, window, bin_width
+        self.theta_s, self.window, self.smoothing = theta_s, window, smoothing
         self.poly_deg, self.link, self.t_start = poly_deg, link, t_start
 
     @classmethod
@@ -217,7 +195,7 @@ class TubeMeniscus(DumpAnalysis):
         liq = self.liquid(frame)
         col = liq.select(geometry.largest_cluster(liq.x, self.link * self.L0))
         a = meniscus(col.x, self.areas(col), self.x_left, self.x_right, self.L0, self.skip_layers,
-                     self.poly_deg, self.bin_width)
+                     self.poly_deg, self.smoothing)
         sub = frame.types == self.substrate_type if self.substrate_type is not None else None
         a.update(time=frame.time, step=frame.step,
                  substrate_y=float(frame.x[sub, 1].mean()) if sub is not None and sub.any() else float("nan"))
