@@ -185,26 +185,31 @@ def dividing_surface(xy, area, circle, y_cut: float, spacing: float, depth: floa
     return np.array(points) if points else np.zeros((0, 2))
 
 
-def indicator_heights(xy, area, x_centres, smoothing: float, y_top: float, y_bottom: float,
-                      step: float) -> np.ndarray:
+def indicator_heights(xy, area, x_centres, smoothing: float, step: float) -> np.ndarray:
     """The height of the free surface over each of ``x_centres``: where the smoothed liquid
     indicator phi(x, y) = sum_j A_j W(|r - r_j|, smoothing) first reaches 1/2 coming down
-    from ``y_top`` (sampled every ``step``, linear between samples; NaN if it never does
-    above ``y_bottom``).  W is the 2D Wendland C2 kernel (support 2 x smoothing), A_j the
-    particles' areas m / rho, so phi = 1 in the liquid whatever the particles' arrangement,
-    0 outside, and phi = 1/2 on the equal-area plane of a flat surface.  Unlike a strip
-    count it only sees the particles within 2 x smoothing of the surface: the layering of
-    the liquid a few spacings below (near walls, under a meniscus) does not enter."""
+    from above the highest particle near that column (sampled every ``step``, linear
+    between samples; NaN where there is no liquid).  W is the 2D Wendland C2 kernel
+    (support 2 x smoothing), A_j the particles' areas m / rho, so phi = 1 in the liquid
+    whatever the particles' arrangement, 0 outside, and phi = 1/2 on the equal-area plane
+    of a flat surface.  Unlike a strip count it only sees the particles within
+    2 x smoothing of the surface: the layering of the liquid a few spacings below (near
+    walls, under a meniscus) does not enter."""
     xy = np.asarray(xy, dtype=float)[:, :2]
     area = np.broadcast_to(np.asarray(area, dtype=float), (len(xy),))
     h = float(smoothing)
     sigma = 7.0 / (4.0 * math.pi * h * h)
-    ys = np.arange(y_top, y_bottom - 0.5 * step, -step)
-    out = np.full(len(np.atleast_1d(x_centres)), np.nan)
-    for k, xc in enumerate(np.atleast_1d(np.asarray(x_centres, dtype=float))):
-        near = np.abs(xy[:, 0] - xc) < 2.0 * h
-        if not near.any():
+    centres = np.atleast_1d(np.asarray(x_centres, dtype=float))
+    out = np.full(len(centres), np.nan)
+    for k, xc in enumerate(centres):
+        strip = np.abs(xy[:, 0] - xc) < 2.0 * h
+        if not strip.any():
             continue
+        top = float(xy[strip, 1].max())
+        # the surface lies within ~2 h of the column's top particle: sample from 2 h above
+        # it to 4 h below, with the particles that can reach those samples
+        ys = np.arange(top + 2.0 * h, top - 4.0 * h, -step)
+        near = strip & (xy[:, 1] > top - 6.0 * h)
         q = np.hypot(xy[near, 0][None, :] - xc, xy[near, 1][None, :] - ys[:, None]) / h
         w = np.clip(1.0 - 0.5 * q, 0.0, None) ** 4 * (1.0 + 2.0 * q)
         phi = sigma * (w * area[near][None, :]).sum(axis=1)

@@ -23,7 +23,15 @@ Per frame :class:`TubeMeniscus`
 After the frame loop the contact-line speed ``v_t`` is the time derivative of the mean
 contact-line height, from a local straight-line fit over ``window`` frames
 (:func:`contact_line_speed`), and ``Ca = eta |v_t| / gamma`` with meta ``eta`` and ``gamma``
-(Sec. 5.1: "Ca is only controlled by the triple-line region velocity, v_t").
+(Sec. 5.1: "Ca is only controlled by the triple-line region velocity, v_t"): the thesis's
+*instantaneous* Ca of every frame.  Over the averaging window (``t_start`` on, by default
+the last third of the run) the summary gives the dynamic angle with the standard error of
+its mean from blocking (:func:`pylib.core.stats.blocking`: frames are correlated), the
+steadiness of the angle (:func:`pylib.core.stats.steadiness`: the slope over the window
+within 3 of its standard errors, else ``'transient'``), the *mean* contact-line speed (the
+slope of the contact-line height over the window) and its Ca, and the liquid's noise: per
+frame the rms and median speed of the liquid about its local mean flow (cells of 3 spacings),
+and the column's mean vertical velocity against the substrate's (``Ca_noise = eta rms / gamma``).
 
 :func:`dynamic_angle_histogram` makes the smoothed density histogram of (log10 Ca,
 |cos th_d - cos th_s|) with the power-law fit (Eq. 2.9, Figs. 5.4, 5.7); :mod:`pylib.report.tube`
@@ -38,13 +46,13 @@ import numpy as np
 
 from .. import io
 from ..core import fit as fitting
-from ..core import geometry, surface
+from ..core import geometry, stats, surface
 from ..core.stats import smoothed_histogram
 from .base import DumpAnalysis
 
 _KEYS = ("time", "step", "theta_left", "theta_right", "theta_mean", "theta_left_poly",
          "theta_right_poly", "method", "R", "h_left", "h_right", "h_cl", "substrate_y",
-         "n_points", "rms")
+         "n_points", "rms", "v_column", "v_substrate", "noise_rms", "noise_median")
 
 
 def contact_line_speed(t, h, window: int = 5) -> np.ndarray:
@@ -115,16 +123,16 @@ def meniscus_angles(points, x_left: float, x_right: float, L0: float, poly_deg: 
     return out
 
 
-def meniscus_surface(liquid_xy, area, x_left: float, x_right: float, L0: float, y_top: float,
+def meniscus_surface(liquid_xy, area, x_left: float, x_right: float, L0: float,
                      skip_layers: float = 3, smoothing: float = 1.5) -> np.ndarray:
     """The free surface (n, 2) over columns half a spacing apart between the walls minus
     ``skip_layers`` spacings (the layers left out never enter the fit): where the liquid
     indicator smoothed over ``smoothing`` spacings is 1/2
-    (:func:`pylib.core.surface.indicator_heights`), searched down from ``y_top``."""
+    (:func:`pylib.core.surface.indicator_heights`)."""
     xy = np.asarray(liquid_xy, dtype=float)[:, :2]
     lo, hi = x_left + skip_layers * L0, x_right - skip_layers * L0
     xs = np.arange(lo, hi + 1e-9 * L0, 0.5 * L0)
-    hs = surface.indicator_heights(xy, area, xs, smoothing * L0, y_top, xy[:, 1].min(), 0.125 * L0)
+    hs = surface.indicator_heights(xy, area, xs, smoothing * L0, 0.125 * L0)
     ok = np.isfinite(hs)
     return np.column_stack([xs[ok], hs[ok]])
 
@@ -137,9 +145,81 @@ def meniscus(liquid_xy, area, x_left: float, x_right: float, L0: float, skip_lay
     inner = (xy[:, 0] > x_left + skip_layers * L0) & (xy[:, 0] < x_right - skip_layers * L0)
     if not inner.any():
         raise io.EmptySelectionError("no liquid between the skipped layers of the two walls")
-    y_top = float(xy[inner, 1].max()) + 3.0 * smoothing * L0
-    pts = meniscus_surface(xy, area, x_left, x_right, L0, y_top, skip_layers, smoothing)
+    pts = meniscus_surface(xy, area, x_left, x_right, L0, skip_layers, smoothing)
     return meniscus_angles(pts, x_left, x_right, L0, poly_deg, radius_offset=0.0, height_offset=0.0)
+
+
+def liquid_noise(x, v, L0: float, v_substrate=None, cell: float = 3.0) -> dict:
+    """The liquid's velocity noise in one frame: ``noise_rms`` and ``noise_median`` of the
+    speed about the local mean flow (the mean velocity of square cells of ``cell`` spacings,
+    each particle's own contribution left out, so that a shear flow is not counted as
+    noise), the column's mean vertical velocity ``v_column`` and the substrate's
+    ``v_substrate`` (NaN without a substrate)."""
+    x = np.asarray(x, dtype=float)[:, :2]
+    v = np.asarray(v, dtype=float)[:, :2]
+    size = cell * L0
+    ij = np.floor((x - x.min(axis=0)) / size).astype(int)
+    key = ij[:, 0] * (ij[:, 1].max() + 1) + ij[:, 1]
+    _, inv, count = np.unique(key, return_inverse=True, return_counts=True)
+    sums = np.zeros((len(count), 2))
+    np.add.at(sums, inv, v)
+    n = count[inv]
+    ok = n > 1
+    local = (sums[inv][ok] - v[ok]) / (n[ok] - 1)[:, None]    # the other particles of the cell
+    speed = np.hypot(*(v[ok] - local).T)
+    # v - mean(others) has variance s^2 (1 + 1/(n-1)): back to the particles' own spread s
+    speed = speed / np.sqrt(1.0 + 1.0 / (n[ok] - 1))
+    vs = float(np.asarray(v_substrate, dtype=float)[:, 1].mean()) if v_substrate is not None else float("nan")
+    return {"noise_rms": float(np.sqrt((speed ** 2).mean())) if ok.any() else float("nan"),
+            "noise_median": float(np.median(speed)) if ok.any() else float("nan"),
+            "v_column": float(v[:, 1].mean()), "v_substrate": vs}
+
+
+def window_statistics(values, name: str) -> dict:
+    """Mean, standard deviation and the standard error of the mean of a correlated series:
+    from blocking (Flyvbjerg-Petersen) where the series is long enough for its plateau, else
+    std sqrt(2 tau_int / n) with the integrated autocorrelation time (never below the plain
+    std / sqrt(n)); ``<name>_err_method`` says which."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    n = len(v)
+    out = {name: float(v.mean()) if n else float("nan"),
+           f"{name}_std": float(v.std(ddof=1)) if n > 1 else float("nan"),
+           f"{name}_err": float("nan"), f"{name}_err_method": "none"}
+    if n < 2:
+        return out
+    sem = float(stats.blocked_sem(v)) if n >= 32 else float("nan")
+    if math.isfinite(sem):
+        out[f"{name}_err"], out[f"{name}_err_method"] = sem, "blocking"
+    else:
+        tau = stats.autocorrelation_time(v) if n >= 8 and np.ptp(v) > 0 else 0.5
+        g = max(2.0 * tau, 1.0)
+        out[f"{name}_err"] = out[f"{name}_std"] * math.sqrt(g / n)
+        out[f"{name}_err_method"] = "autocorrelation"
+    return out
+
+
+def angle_steadiness(t, theta) -> dict:
+    """The steadiness test of the angle over the window (:func:`pylib.core.stats.steadiness`)."""
+    try:
+        st = stats.steadiness(t, theta)
+    except ValueError as err:
+        return {"steady": "unknown", "steady_note": str(err)}
+    return {"steady": st.verdict, "theta_slope": st.slope, "theta_slope_err": st.sigma_slope,
+            "theta_drift": st.drift, "theta_tau_frames": st.tau_int}
+
+
+def mean_contact_line_speed(t, h, eta, gamma) -> dict:
+    """The mean contact-line speed over the window, the slope of a straight line through the
+    contact-line heights (unbiased by stick-slip), and its Ca."""
+    t = np.asarray(t, dtype=float)
+    h = np.asarray(h, dtype=float)
+    ok = np.isfinite(t) & np.isfinite(h)
+    if ok.sum() < 3 or np.ptp(t[ok]) == 0:
+        return {"v_cl": float("nan"), "Ca_mean": float("nan")}
+    slope = float(np.polyfit(t[ok], h[ok], 1)[0])
+    return {"v_cl": slope, "Ca_mean": eta * abs(slope) / gamma if eta and gamma else float("nan")}
+
 
 
 class TubeMeniscus(DumpAnalysis):
@@ -166,7 +246,7 @@ class TubeMeniscus(DumpAnalysis):
     optional_columns = ("c_rho",)
 
     def __init__(self, dump, theta_s=None, window: int = 5, smoothing: float = 1.5, poly_deg: int = 2,
-                 link: float = 1.5, t_start: float = 0.0, meta=None, theta_s_from=None, **kwargs):
+                 link: float = 1.5, t_start=None, meta=None, theta_s_from=None, **kwargs):
         super().__init__(dump, meta=meta, **kwargs)
         self.x_left = self.meta_value("x_wall_left", kind=float)
         self.x_right = self.meta_value("x_wall_right", kind=float)
@@ -174,7 +254,7 @@ class TubeMeniscus(DumpAnalysis):
         self.substrate_type = self.meta.get("substrate_type")
         self.theta_s_source = None
         if theta_s is None and theta_s_from:
-            self.theta_s_source = dict(quasi_static_angle(self.source(theta_s_from), t_start=t_start),
+            self.theta_s_source = dict(quasi_static_angle(self.source(theta_s_from), t_start=t_start or 0.0),
                                        run_dir=theta_s_from)
             theta_s = self.theta_s_source["theta_mean"]
         self.theta_s, self.window, self.smoothing = theta_s, window, smoothing
@@ -182,7 +262,8 @@ class TubeMeniscus(DumpAnalysis):
 
     @classmethod
     def add_arguments(cls, p):
-        p.add_argument("--t-start", type=float, default=0.0, help="leave out frames before this time (s)")
+        p.add_argument("--t-start", type=float, default=None,
+                       help="average from this time (s); default: the last third of the run")
         p.add_argument("--theta-s", type=float, help="quasi-static angle, deg")
         p.add_argument("--theta-s-from", metavar="SLOW_RUN_DIR",
                        help="take the quasi-static angle from a very slow run")
@@ -199,6 +280,7 @@ class TubeMeniscus(DumpAnalysis):
         sub = frame.types == self.substrate_type if self.substrate_type is not None else None
         a.update(time=frame.time, step=frame.step,
                  substrate_y=float(frame.x[sub, 1].mean()) if sub is not None and sub.any() else float("nan"))
+        a.update(liquid_noise(col.x, col.v, self.L0, frame.v[sub] if sub is not None and sub.any() else None))
         for k in _KEYS:
             self._rows[k].append(a[k])
 
@@ -209,17 +291,20 @@ class TubeMeniscus(DumpAnalysis):
         r.v_t = contact_line_speed(r.time, r.h_cl, self.window)
         eta, gamma = self.meta.get("eta"), self.meta.get("gamma")
         r.Ca = eta * np.abs(r.v_t) / gamma if eta and gamma else np.full_like(r.v_t, np.nan)
-        sel = r.time >= self.t_start
+        t_start = self.t_start if self.t_start is not None else r.time[0] + (2.0 / 3.0) * np.ptp(r.time)
+        sel = r.time >= t_start
         s = {"direction": self.meta.get("direction"), "U": self.meta.get("U"), "eta": eta,
              "gamma": gamma, "theta_s": self.theta_s, "n_frames": int(sel.sum()),
-             "t_start": self.t_start, "window": self.window,
+             "t_start": float(t_start), "window": self.window,
              "n_poly_fallback": int((r.method[sel] == "poly").sum())}
-        for k in ("theta_left", "theta_right", "theta_mean", "v_t", "Ca"):
-            v = r[k][sel]
-            v = v[np.isfinite(v)]
-            s[k] = float(v.mean()) if len(v) else float("nan")
-            s[f"{k}_std"] = float(v.std(ddof=1)) if len(v) > 1 else float("nan")
-            s[f"{k}_err"] = s[f"{k}_std"] / math.sqrt(len(v)) if len(v) > 1 else float("nan")
+        for k in ("theta_left", "theta_right", "theta_mean", "v_t", "Ca", "noise_rms", "noise_median"):
+            s.update(window_statistics(r[k][sel], k))
+        s.update(angle_steadiness(r.time[sel], r.theta_mean[sel]))
+        s.update(mean_contact_line_speed(r.time[sel], r.h_cl[sel], eta, gamma))
+        dv = r.v_column[sel] - r.v_substrate[sel]
+        s["column_minus_substrate"] = float(stats.nanmean(dv))
+        s["column_minus_substrate_max"] = float(np.nanmax(np.abs(dv))) if np.isfinite(dv).any() else float("nan")
+        s["Ca_noise"] = eta * s["noise_rms"] / gamma if eta and gamma else float("nan")
         if not (eta and gamma):
             s["note"] = "meta.json eta or gamma is null: Ca is NaN (run the calibrations first)"
         if self.theta_s is not None:

@@ -5,13 +5,16 @@ equilibrium ``equil.dump`` in the root, one ``<direction>_U<U>_eta<eta*>`` folde
 run, each analysed by ``python -m pylib tube``), one row:
 
 - ``theta_s``: the static angle, the meniscus angle averaged over the last third of the
-  equilibration (both walls);
-- ``theta_d``: the dynamic angle, averaged over the frames after ``t_start`` (the part of
-  the run past the start-up transient), with its standard error;
+  equilibration (both walls), with the liquid's noise floor at rest;
+- ``theta_d``: the dynamic angle, averaged over the frames after ``t_start`` (default: the
+  last third of the run), with the standard error of its mean from blocking and the
+  steadiness verdict of the window (``steady`` / ``transient``: a transient is not a
+  dynamic angle, and :func:`group_fits` leaves it out);
 - ``v_t``: the mean contact-line speed over the same frames (slope of a straight-line fit
   of the contact-line height against time: unbiased by stick-slip noise), and
   ``Ca = eta |v_t| / gamma`` with eta, gamma from meta.json (docs/calibration.md);
-- ``cos_diff = |cos theta_d - cos theta_s|`` (Eq. 2.9).
+  ``Ca_U`` the same from the substrate speed;
+- ``cos_diff = |cos theta_d - cos theta_s|`` (Eq. 2.9); the liquid's noise while it moves.
 
 Writes ``tube_table.csv``, ``tube_table.json`` and ``tube_angles_vs_ca.png`` (dynamic
 angle against Ca, advancing and receding, with and without the IVF, the static angle
@@ -35,44 +38,43 @@ from ..report import plots
 from ..report.tube import plot_dynamic_angle_histogram
 
 
-def static_angle(root: str, fraction: float = 1.0 / 3.0) -> dict:
-    """Meniscus angle at the end of the equilibration (``root/equil.dump``)."""
+def static_angle(root: str) -> dict:
+    """Meniscus angle at the end of the equilibration (``root/equil.dump``, its last third),
+    with the blocked standard error, the steadiness verdict and the liquid's noise floor at
+    rest (:class:`TubeMeniscus` summary)."""
     dump = os.path.join(root, "equil.dump")
     if not os.path.exists(dump):
         raise FileNotFoundError(f"{dump}: no equilibration dump; run the tube deck with -var out {root}")
     a = TubeMeniscus(dump).run()
     t = a.results.time
-    sel = t >= t[0] + (1.0 - fraction) * (t[-1] - t[0])
-    th = a.results.theta_mean[sel]
-    th = th[np.isfinite(th)]
-    return {"theta_s": float(th.mean()), "theta_s_err": float(th.std(ddof=1) / math.sqrt(len(th))) if len(th) > 1 else float("nan"),
-            "n": int(len(th))}
+    s = a.results.summary
+    return {"theta_s": s["theta_mean"], "theta_s_err": s["theta_mean_err"], "n": s["n_frames"],
+            "steady": s["steady"], "theta_s_drift": s.get("theta_drift"),
+            "noise_rms": s["noise_rms"], "noise_median": s["noise_median"],
+            "column_vy": float(np.nanmean(a.results.v_column[t >= s["t_start"]])),
+            "Ca_noise": s["Ca_noise"]}
 
 
-def run_row(run_dir: str, t_start: float, theta_s: float) -> dict:
-    """One table row from a run folder analysed by ``python -m pylib tube``."""
+def run_row(run_dir: str, t_start, theta_s: float) -> dict:
+    """One table row from a run folder: the :class:`TubeMeniscus` summary over the window
+    from ``t_start`` (None: the last third of the run)."""
     meta = io.read_meta(run_dir)
-    path = os.path.join(run_dir, "analysis", "tube_meniscus.csv")
-    if not os.path.exists(path):
-        report.write(analyse("tube", run_dir))
-    rows = read_csv(path)
-    t = np.asarray(rows["time"], float)
-    th = np.asarray(rows["theta_mean"], float)
-    h = np.asarray(rows["h_cl"], float)
-    sel = (t >= t_start) & np.isfinite(th) & np.isfinite(h)
-    if sel.sum() < 3:
-        raise io.NotConvergedError(f"{run_dir}: {sel.sum()} frames after t = {t_start} s; run longer")
-    slope, _ = np.polyfit(t[sel], h[sel], 1)
-    eta, gamma = meta.get("eta"), meta.get("gamma")
-    ca = eta * abs(slope) / gamma if eta and gamma else float("nan")
-    theta_d = float(th[sel].mean())
-    err = float(th[sel].std(ddof=1) / math.sqrt(sel.sum()))
+    a = analyse("tube", run_dir, t_start=t_start)
+    report.write(a)
+    s = a.results.summary
+    if s["n_frames"] < 8:
+        raise io.NotConvergedError(f"{run_dir}: {s['n_frames']} frames after t = {s['t_start']} s; run longer")
+    theta_d = s["theta_mean"]
     return {"run": os.path.basename(run_dir), "direction": meta.get("direction"), "U": meta.get("U"),
-            "etastar": meta.get("etastar"), "L0": meta.get("L0"), "theta_s": theta_s,
-            "theta_d": theta_d, "theta_d_err": err, "theta_d_std": float(th[sel].std(ddof=1)),
-            "v_t": float(slope), "Ca": ca,
+            "etastar": meta.get("etastar"), "L0": meta.get("L0"), "eta": meta.get("eta"),
+            "theta_s": theta_s, "theta_d": theta_d, "theta_d_err": s["theta_mean_err"],
+            "theta_d_std": s["theta_mean_std"], "steady": s["steady"],
+            "theta_drift": s.get("theta_drift", float("nan")),
+            "v_t": s["v_cl"], "Ca": s["Ca_mean"], "Ca_U": (meta.get("eta") or float("nan")) * meta["U"] / meta["gamma"]
+            if meta.get("gamma") else float("nan"),
             "cos_diff": abs(math.cos(math.radians(theta_d)) - math.cos(math.radians(theta_s))),
-            "n_frames": int(sel.sum()), "t_start": t_start}
+            "noise_rms": s["noise_rms"], "column_minus_substrate": s["column_minus_substrate"],
+            "n_frames": s["n_frames"], "t_start": s["t_start"]}
 
 
 def tube_table(root: str, t_start: float = None, out: str = None) -> dict:
@@ -84,9 +86,7 @@ def tube_table(root: str, t_start: float = None, out: str = None) -> dict:
     st = static_angle(root)
     rows = []
     for d in runs:
-        meta = io.read_meta(d)
-        ts = t_start if t_start is not None else 0.5 * float(meta.get("duration") or 0.0)
-        rows.append(run_row(d, ts, st["theta_s"]))
+        rows.append(run_row(d, t_start, st["theta_s"]))
     out = out or root
     os.makedirs(out, exist_ok=True)
     cols = {k: [r[k] for r in rows] for k in rows[0]}
@@ -103,10 +103,10 @@ def tube_table(root: str, t_start: float = None, out: str = None) -> dict:
 
 def group_fits(rows, theta_s: float) -> list:
     """Eq. 2.9 and Seebergh-Berg power laws, ``|cos th_d - cos th_s| (/(1 + cos th_s)) = A Ca^B``,
-    over the run means of each (direction, eta*) group with at least 3 runs."""
+    over the run means of each (direction, eta*) group with at least 3 steady runs."""
     out = []
     for key in sorted({(r["direction"], r["etastar"]) for r in rows}):
-        g = [r for r in rows if (r["direction"], r["etastar"]) == key]
+        g = [r for r in rows if (r["direction"], r["etastar"]) == key and r.get("steady") != "transient"]
         if len(g) < 3:
             continue
         ca, th = [r["Ca"] for r in g], [r["theta_d"] for r in g]

@@ -1,17 +1,21 @@
 """The capillary tube on a reduced run (thesis Chapter 5; docs/tube.md): doubled spacing
-L0 = 5e-5 m, a 6 ms equilibration shared by every case, 8 ms of substrate motion at
-U = 0.05 m/s (0.4 mm of travel).  The lower speed is U = 0: the static angle theta_s of
-the equilibrated meniscus.  Angles are the means over the second half of each run
-(pylib.studies.tube_table), both walls averaged; their frame-to-frame scatter is ~1-3 deg.
+L0 = 5e-5 m, the viscous liquid of the main job (eta = 0.177 Pa s), an 8 ms equilibration
+(5 ms damped) shared by the four cases, 15 ms of substrate motion at U = 0.04 m/s (Ca =
+0.025, 0.6 mm of travel after a 2 ms ramp), advancing and receding, with the interfacial
+viscous force (eta* = 0.15 Pa s, near no-slip) and without it (free-slip wall).  Angles
+are the means over the last third of each run with their blocked standard errors
+(pylib.studies.tube_table).
 
-What the full sweeps measured (docs/tube.md) and these tests assert:
-- receding with eta* = 0.003 Pa s: the angle falls well below theta_s (by > 6 deg here);
-- advancing > receding at the same speed, by > 10 deg;
-- advancing with eta* = 0: within 6 deg of theta_s (no IVF: no speed dependence beyond
-  the measurement noise, 6 deg being ~2-3 frame standard deviations).
-The advancing angle with eta* = 0.003 rises only by a few degrees at these Ca (~7e-3):
-docs/tube.md explains why; the test asserts only that it does not fall below theta_s - 3.
+The physics asserted, each against the same run with the IVF off (so that each test fails
+when the IVF is switched off), with tolerances from the measured noise (3 combined standard
+errors, and never below the run-to-run spread of ~1 deg):
+- the IVF raises the advancing angle and lowers the receding one (Cox-Voinov: the viscous
+  bending of the interface near a no-slip wall);
+- without it the wall is free-slip: advancing and receding stay at the same angle;
+- the column follows the substrate (the liquid's mean velocity within 0.1 U of U).
 """
+import json
+import math
 import os
 from concurrent.futures import ThreadPoolExecutor
 
@@ -20,44 +24,62 @@ import pytest
 from lmp_run import run_lmp
 from pylib.studies import tube_table
 
-REDUCED = {"L0": 5e-5, "tequil": 0.006, "duration": 0.008, "nframes": 16, "U": 0.05}
-CASES = [("receding", 0.003), ("advancing", 0.003), ("advancing", 0.0)]
+REDUCED = {"L0": 5e-5, "tequil": 0.008, "tdamp": 0.005, "duration": 0.015, "nframes": 30,
+           "U": 0.04, "av": 0.9, "eta_cal": 0.177}
+CASES = [("advancing", 0.15), ("advancing", 0.0), ("receding", 0.15), ("receding", 0.0)]
+SPREAD = 1.0      # deg: the run-to-run spread of the reduced angles (docs/tube.md)
 
 
 @pytest.fixture(scope="module")
 def table(tmp_path_factory):
     out = tmp_path_factory.mktemp("tube")
+    run_lmp("inputs/tube.in", dict(REDUCED, out=out, stop_after_equil="yes"), timeout=1200)
 
-    def case(direction, etastar):
-        run_lmp("inputs/tube.in", dict(REDUCED, direction=direction, etastar=etastar, out=out),
-                timeout=1200)
+    def case(c):
+        run_lmp("inputs/tube.in", dict(REDUCED, direction=c[0], etastar=c[1], out=out), timeout=1200)
 
-    case(*CASES[0])                    # writes the shared equilibrium restart
     with ThreadPoolExecutor(2) as pool:
-        list(pool.map(lambda c: case(*c), CASES[1:]))
+        list(pool.map(case, CASES))
     files = tube_table.tube_table(str(out))
     assert os.path.getsize(files["plot"]) > 0
-    import json
     data = json.load(open(files["json"]))
-    rows = {(r["direction"], r["etastar"]): r for r in data["runs"]}
-    return data["static"]["theta_s"], rows
+    return data["static"], {(r["direction"], r["etastar"]): r for r in data["runs"]}
 
 
-def test_static_angle_is_the_calibrated_one(table):
-    """alpha2 = 4.9e-4 J gives ~61 deg in the tube at this resolution (docs/tube.md)."""
-    theta_s, _ = table
-    assert 50.0 < theta_s < 72.0
+def tolerance(a, b):
+    return max(3.0 * math.hypot(a["theta_d_err"], b["theta_d_err"]), SPREAD)
 
 
-def test_receding_angle_falls_with_speed_and_stays_below_advancing(table):
-    theta_s, rows = table
-    rec, adv = rows[("receding", 0.003)], rows[("advancing", 0.003)]
-    assert rec["theta_d"] < theta_s - 6.0
-    assert adv["theta_d"] > rec["theta_d"] + 10.0
-    assert adv["theta_d"] > theta_s - 3.0
-    assert rec["v_t"] < 0 < adv["v_t"]          # the contact line follows the substrate
+def test_static_angle_and_the_liquid_at_rest(table):
+    """alpha2 = 4.9e-4 J gives ~66 deg in this tube at this spacing; the liquid is quiet."""
+    static, _ = table
+    assert 58.0 < static["theta_s"] < 72.0
+    assert static["noise_rms"] < 2e-3 and abs(static["column_vy"]) < 5e-4
 
 
-def test_without_ivf_the_advancing_angle_stays_static(table):
-    theta_s, rows = table
-    assert rows[("advancing", 0.0)]["theta_d"] == pytest.approx(theta_s, abs=6.0)
+def test_ivf_raises_the_advancing_angle(table):
+    _, rows = table
+    on, off = rows[("advancing", 0.15)], rows[("advancing", 0.0)]
+    assert on["theta_d"] - off["theta_d"] > tolerance(on, off) + 2.0
+
+
+def test_ivf_lowers_the_receding_angle(table):
+    _, rows = table
+    on, off = rows[("receding", 0.15)], rows[("receding", 0.0)]
+    assert off["theta_d"] - on["theta_d"] > tolerance(on, off) + 2.0
+
+
+def test_without_ivf_the_wall_is_free_slip(table):
+    """Advancing and receding meniscus at the same angle without the IVF (the IVF's own
+    effect, above, is several times larger)."""
+    _, rows = table
+    adv, rec = rows[("advancing", 0.0)], rows[("receding", 0.0)]
+    assert abs(adv["theta_d"] - rec["theta_d"]) < tolerance(adv, rec) + 1.0
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_column_follows_the_substrate(table, case):
+    _, rows = table
+    r = rows[case]
+    assert abs(r["column_minus_substrate"]) < 0.1 * REDUCED["U"]
+    assert math.copysign(1.0, r["v_t"]) == (1.0 if case[0] == "advancing" else -1.0)
