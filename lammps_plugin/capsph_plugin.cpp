@@ -4,8 +4,10 @@
 #include "version.h"
 
 #include "compute_sph_dtlimit.h"
+#include "compute_sph_pressure.h"
 #include "fix_sph_guard.h"
 #include "fix_sph_xsph.h"
+#include "pair_sph_capillary.h"
 #include "pair_sph_ipf.h"
 #include "pair_sph_ivf.h"
 #include "pair_sph_tait.h"
@@ -14,6 +16,7 @@
 using namespace LAMMPS_NS;
 
 static Pair *pair_sph_tait_creator(LAMMPS *lmp) { return new PairCapsphTait(lmp); }
+static Pair *pair_sph_capillary_creator(LAMMPS *lmp) { return new PairCapsphCapillary(lmp); }
 static Pair *pair_sph_ipf_creator(LAMMPS *lmp) { return new PairCapsphIPF(lmp); }
 static Pair *pair_sph_ivf_creator(LAMMPS *lmp) { return new PairCapsphIVF(lmp); }
 static Pair *pair_sph_wall_creator(LAMMPS *lmp) { return new PairCapsphWall(lmp); }
@@ -29,6 +32,10 @@ static Compute *compute_sph_dtlimit_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new ComputeCapsphDtLimit(lmp, narg, arg);
 }
+static Compute *compute_sph_pressure_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new ComputeCapsphPressure(lmp, narg, arg);
+}
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
@@ -42,6 +49,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/tait";
   plugin.info = "capsph: SPH liquid, Tait EOS with floor, Monaghan viscosity (MODEL.md 3.15-3.19, 6.1)";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_sph_tait_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sph/capillary";
+  plugin.info = "capsph: the whole capillary model in one pass (MODEL.md Eq. 3.31)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_sph_capillary_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.name = "sph/ipf";
@@ -74,5 +86,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/dtlimit";
   plugin.info = "capsph: stable time step limits (MODEL.md 3.21-3.23, IVF)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_sph_dtlimit_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sph/pressure";
+  plugin.info = "capsph: per-atom EOS pressure with the floor (MODEL.md 3.16, 6.1)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_sph_pressure_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -11,12 +11,16 @@
                 (explicit update of Eq. 3.30 is accurate only while it is << 1)
    Scalar: dt_limit = the smallest.  Vector (8): dt_limit, dt_cfl, dt_force, dt_visc,
    dt_ivf, |u|_max, |a|_max, IVF number at the current dt.
-   h, c come from pair_style sph/tait, eta* from pair_style sph/ivf, unless given;
+   h, c come from the fluid style (sph/tait or sph/capillary), eta* from the IVF style
+   (sph/ivf or sph/capillary), by typed lookup, unless given (a given h or L0 must agree
+   with the fluid's); every formula is in capsph_model.h;
    nu (kinematic viscosity, m^2/s) should be the measured one (docs/calibration.md);
    without it the 2D estimate nu = alpha c h / 8 of MODEL.md is used. */
 
 #include "compute_sph_dtlimit.h"
 
+#include "capsph_coupling.h"
+#include "capsph_model.h"
 #include "capsph_util.h"
 
 #include "atom.h"
@@ -24,42 +28,37 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
-#include "pair.h"
 #include "update.h"
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
+using namespace CapsphModel;
 
 static const char cmd[] = "compute sph/dtlimit";
 
 ComputeCapsphDtLimit::ComputeCapsphDtLimit(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), limiting(0), h_user(-1.0), c_user(-1.0), nu_user(-1.0),
-    gamma_user(-1.0), h(0.0), cmax(0.0), nu(0.0), gamma_ivf(0.0), mmin(0.0), nu_estimated(0)
+    gamma_user(-1.0), L0_user(-1.0), h(0.0), cmax(0.0), nu(0.0), gamma_ivf(0.0), mmin(0.0), nu_estimated(0)
 {
   scalar_flag = vector_flag = 1;
   size_vector = 8;
   extscalar = extvector = 0;
   vector = new double[size_vector];
-  double etastar = -1.0, l0 = -1.0;
-  int iarg = 3;
-  while (iarg < narg) {
-    if (iarg + 2 > narg) error->all(FLERR, "compute sph/dtlimit: keyword '{}' needs a value", arg[iarg]);
+  double etastar = -1.0;
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    if (iarg + 2 > narg) error->all(FLERR, "{}: keyword '{}' needs a value", cmd, arg[iarg]);
     if (strcmp(arg[iarg], "h") == 0) h_user = CapsphUtil::positive(FLERR, cmd, "h", arg[iarg + 1], lmp, error);
     else if (strcmp(arg[iarg], "c") == 0) c_user = CapsphUtil::positive(FLERR, cmd, "c", arg[iarg + 1], lmp, error);
     else if (strcmp(arg[iarg], "nu") == 0) nu_user = CapsphUtil::positive(FLERR, cmd, "nu", arg[iarg + 1], lmp, error);
     else if (strcmp(arg[iarg], "etastar") == 0) etastar = CapsphUtil::nonneg(FLERR, cmd, "eta*", arg[iarg + 1], lmp, error);
-    else if (strcmp(arg[iarg], "L0") == 0) l0 = CapsphUtil::positive(FLERR, cmd, "L0", arg[iarg + 1], lmp, error);
-    else error->all(FLERR, "compute sph/dtlimit: unknown keyword '{}'", arg[iarg]);
-    iarg += 2;
+    else if (strcmp(arg[iarg], "L0") == 0) L0_user = CapsphUtil::positive(FLERR, cmd, "L0", arg[iarg + 1], lmp, error);
+    else error->all(FLERR, "{}: unknown keyword '{}'", cmd, arg[iarg]);
   }
-  if ((etastar >= 0.0) != (l0 > 0.0))
-    error->all(FLERR, "compute sph/dtlimit: 'etastar' and 'L0' go together");
-  if (etastar >= 0.0) {
-    // 2D: S / (L0/2) = 2; 3D: 2 L0
-    gamma_user = 2.0 * etastar * (domain->dimension == 3 ? l0 : 1.0);
-  }
+  if ((etastar >= 0.0) != (L0_user > 0.0)) error->all(FLERR, "{}: 'etastar' and 'L0' go together", cmd);
+  if (etastar >= 0.0) gamma_user = ivf_gamma(etastar, L0_user, domain->dimension);    // Eq. 3.30
 }
 
 ComputeCapsphDtLimit::~ComputeCapsphDtLimit() { delete[] vector; }
@@ -75,41 +74,41 @@ void ComputeCapsphDtLimit::init()
 {
   const int ntypes = atom->ntypes;
   // which types are in the group
-  int *here = new int[ntypes + 1];
-  int *all = new int[ntypes + 1];
-  for (int t = 0; t <= ntypes; t++) here[t] = 0;
+  std::vector<int> here(ntypes + 1, 0), all(ntypes + 1, 0);
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) here[atom->type[i]] = 1;
-  MPI_Allreduce(here, all, ntypes + 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(here.data(), all.data(), ntypes + 1, MPI_INT, MPI_MAX, world);
+  if (group->count(igroup) == 0)
+    error->all(FLERR, "{}: group {} is empty: there is no particle to take the limits over; give "
+               "the compute the liquid group", cmd, group->names[igroup]);
 
-  int dim;
-  Pair *pair = force->pair;
-  double *ph = pair ? (double *) pair->extract("capsph/h", dim) : nullptr;
-  double *pc = pair ? (double *) pair->extract("capsph/soundspeed", dim) : nullptr;
-  double **palpha = pair ? (double **) pair->extract("capsph/alpha", dim) : nullptr;
-  double **pgamma = pair ? (double **) pair->extract("capsph/ivf_gamma", dim) : nullptr;
-
-  h = h_user > 0.0 ? h_user : (ph ? *ph : -1.0);
-  if (h <= 0.0) error->all(FLERR, "compute sph/dtlimit: no pair_style sph/tait to take h from; give 'h'");
+  // the fluid and the IVF styles, typed; a given h or L0 must agree with the fluid's
+  CapsphFluid *fluid = CapsphCoupling::find_fluid(lmp);
+  CapsphIVF *ivf = CapsphCoupling::find_ivf(lmp);
+  if (fluid && h_user > 0.0) CapsphCoupling::check_same(lmp, cmd, "h", h_user, fluid->fluid_style(), fluid->fluid_h());
+  h = h_user > 0.0 ? h_user : (fluid ? fluid->fluid_h() : -1.0);
+  if (h <= 0.0) error->all(FLERR, "{}: no fluid pair style (sph/tait, sph/capillary) to take h from; give 'h'", cmd);
   cmax = c_user;
   double amax = 0.0;
   gamma_ivf = gamma_user > 0.0 ? gamma_user : 0.0;
   mmin = 0.0;
   for (int t = 1; t <= ntypes; t++) {
     if (!all[t]) continue;
-    if (c_user <= 0.0 && pc) cmax = MAX(cmax, pc[t]);
+    if (fluid && L0_user > 0.0 && fluid->fluid_spacing(t) > 0.0 && !fluid->fluid_solid(t))
+      CapsphCoupling::check_same(lmp, cmd, "L0", L0_user, fmt::format("type {} of {}", t, fluid->fluid_style()),
+                                 fluid->fluid_spacing(t));
+    if (c_user <= 0.0 && fluid && fluid->fluid_has_eos(t)) cmax = MAX(cmax, fluid->fluid_soundspeed(t));
     if (mmin == 0.0 || atom->mass[t] < mmin) mmin = atom->mass[t];
-    for (int s = 1; s <= ntypes; s++) {
-      if (palpha && all[s]) amax = MAX(amax, palpha[t][s]);
-      if (pgamma && gamma_user < 0.0) gamma_ivf = MAX(gamma_ivf, pgamma[t][s]);
-    }
+    if (ivf && gamma_user < 0.0) gamma_ivf = MAX(gamma_ivf, ivf->ivf_gamma_max(t));
+    for (int s = 1; s <= ntypes && fluid; s++)
+      if (all[s]) amax = MAX(amax, fluid->fluid_alpha(t, s));
   }
-  delete[] here;
-  delete[] all;
-  if (cmax <= 0.0) error->all(FLERR, "compute sph/dtlimit: no sound speed for the group's types; give 'c'");
-  if (mmin <= 0.0) error->all(FLERR, "compute sph/dtlimit: group {} has no atoms with a mass", group->names[igroup]);
+  if (cmax <= 0.0)
+    error->all(FLERR, "{}: the types of group {} have no sound speed in a fluid pair style; give 'c'",
+               cmd, group->names[igroup]);
+  if (mmin <= 0.0) error->all(FLERR, "{}: group {} has no atoms with a mass", cmd, group->names[igroup]);
   nu_estimated = (nu_user <= 0.0);
-  nu = nu_user > 0.0 ? nu_user : amax * cmax * h / 8.0;    // MODEL.md 2D estimate
+  nu = nu_user > 0.0 ? nu_user : nu_estimate(amax, cmax, h);    // MODEL.md 2D estimate
 }
 
 void ComputeCapsphDtLimit::compute_vector()
@@ -135,17 +134,17 @@ void ComputeCapsphDtLimit::compute_vector()
   const double amax = sqrt(glob[1]) * force->ftm2v;
   const double big = 1.0e300;
 
-  vector[1] = 0.25 * h / (cmax + umax);                        // Eq. 3.21
-  vector[2] = amax > 0.0 ? 0.25 * sqrt(h / amax) : big;        // Eq. 3.22
-  vector[3] = nu > 0.0 ? 0.125 * h * h / nu : big;             // Eq. 3.23
-  vector[4] = gamma_ivf > 0.0 ? 0.1 * mmin / gamma_ivf : big;  // explicit IVF
+  vector[1] = dt_cfl(h, cmax, umax);                                   // Eq. 3.21
+  vector[2] = amax > 0.0 ? dt_force(h, amax) : big;                    // Eq. 3.22
+  vector[3] = nu > 0.0 ? dt_viscous(h, nu) : big;                      // Eq. 3.23
+  vector[4] = gamma_ivf > 0.0 ? dt_ivf(mmin, gamma_ivf) : big;         // explicit IVF
   limiting = 1;
   for (int k = 2; k <= 4; k++)
     if (vector[k] < vector[limiting]) limiting = k;
   vector[0] = vector[limiting];
   vector[5] = umax;
   vector[6] = amax;
-  vector[7] = gamma_ivf * update->dt / mmin;
+  vector[7] = ivf_number(gamma_ivf, update->dt, mmin);
 }
 
 double ComputeCapsphDtLimit::compute_scalar()

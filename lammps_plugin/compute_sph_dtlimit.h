@@ -20,7 +20,7 @@ class ComputeCapsphDtLimit : public Compute {
   int limiting;    // index (1..4) of the limit that sets dt_limit
 
  protected:
-  double h_user, c_user, nu_user, gamma_user;    // < 0: take from the pair styles
+  double h_user, c_user, nu_user, gamma_user, L0_user;    // < 0: take from the pair styles
   double h, cmax, nu, gamma_ivf, mmin;
   int nu_estimated;
 };

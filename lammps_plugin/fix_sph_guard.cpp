@@ -2,7 +2,8 @@
 
    fix ID group sph/guard <N> [dtlimit <compute-ID>] [adapt yes|no] [safety s]
                               [fatal F] [dtmin t] [dtmax t] [rho lo hi] [rho0 value]
-   (rho0, when given, overrides the per-type rho0 of pair_style sph/tait)
+   (rho0, when given, overrides the per-type rho0 of the fluid style, sph/tait or
+   sph/capillary, found by a typed lookup; dtmin <= dtmax)
 
    Every N steps, over the group (the liquid):
    - a non-finite position, velocity, force or density stops the run, naming the
@@ -12,13 +13,16 @@
      outside), or the loss of group atoms, stops the run;
    - with 'dtlimit': dt past the limit of compute sph/dtlimit warns once (naming
      the limit); past F times the limit (default 3) stops the run; with 'adapt yes'
-     dt is set to safety x limit (default 0.8) every N steps, like fix dt/reset.
+     dt is set to safety x limit (default 0.8) every N steps, like fix dt/reset;
+   - a stop on a non-finite state or force names an overlap (two particles closer than
+     the fluid's overlap fraction x L0) as the likely cause when there is one.
    Scalar: the current dt.  Vector: dt, dt_limit, number of dt changes. */
 
 #include "fix_sph_guard.h"
 
 #include "compute_sph_dtlimit.h"
 
+#include "capsph_coupling.h"
 #include "capsph_util.h"
 
 #include "atom.h"
@@ -42,7 +46,7 @@ static const char cmd[] = "fix sph/guard";
 
 FixCapsphGuard::FixCapsphGuard(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), id_dtlimit(nullptr), dtlimit(nullptr), adapt(0), safety(0.8), fatal(3.0),
-    dtmin(0.0), dtmax(0.0), rho_lo(0.5), rho_hi(1.5), rho0(nullptr), rho0_user(-1.0), ngroup0(0),
+    dtmin(0.0), dtmax(0.0), rho_lo(0.5), rho_hi(1.5), fluid(nullptr), rho0_user(-1.0), ngroup0(0),
     warned(0), nadapt(0), last_limit(0.0)
 {
   if (narg < 4) error->all(FLERR, "Illegal fix sph/guard command: expected fix ID group sph/guard N [keywords]");
@@ -68,6 +72,8 @@ FixCapsphGuard::FixCapsphGuard(LAMMPS *lmp, int narg, char **arg) :
     } else error->all(FLERR, "fix sph/guard: unknown keyword '{}'", key);
     iarg += 1 + nval;
   }
+  if (dtmin > 0.0 && dtmax > 0.0 && dtmin > dtmax)
+    error->all(FLERR, "{}: dtmin = {} is larger than dtmax = {}; give dtmin <= dtmax", cmd, dtmin, dtmax);
   if (safety > 1.0) error->all(FLERR, "fix sph/guard: safety must be <= 1, got {}", safety);
   if (fatal < 1.0) error->all(FLERR, "fix sph/guard: fatal must be >= 1, got {}", fatal);
   if (adapt && !id_dtlimit) error->all(FLERR, "fix sph/guard: 'adapt yes' needs 'dtlimit <compute-ID>'");
@@ -91,10 +97,9 @@ void FixCapsphGuard::init()
       error->all(FLERR, "fix sph/guard: compute {} is not a compute sph/dtlimit", id_dtlimit);
     dtlimit = (ComputeCapsphDtLimit *) modify->compute[icompute];
   }
-  int dim;
-  rho0 = force->pair ? (double *) force->pair->extract("capsph/rho0", dim) : nullptr;
-  if (!rho0 && rho0_user <= 0.0)
-    error->all(FLERR, "fix sph/guard: no pair_style sph/tait to take rho0 from; give 'rho0'");
+  fluid = CapsphCoupling::find_fluid(lmp);
+  if (!fluid && rho0_user <= 0.0)
+    error->all(FLERR, "fix sph/guard: no fluid pair style (sph/tait, sph/capillary) to take rho0 from; give 'rho0'");
 }
 
 void FixCapsphGuard::setup(int)
@@ -169,7 +174,7 @@ void FixCapsphGuard::check(bool at_setup, bool at_exchange)
     if (!finite) {
       k = 1;
     } else {
-      const double r0 = rho0_user > 0.0 ? rho0_user : rho0[type[i]];
+      const double r0 = rho0_user > 0.0 ? rho0_user : (fluid->fluid_has_eos(type[i]) ? fluid->fluid_rho0(type[i]) : 0.0);
       const bool dens = r0 > 0.0 && (rho[i] < rho_lo * r0 || rho[i] > rho_hi * r0);
       bool escaping = false, out = false;
       for (int d = 0; d < domain->dimension; d++) {
@@ -215,8 +220,18 @@ void FixCapsphGuard::check(bool at_setup, bool at_exchange)
     }
     MPI_Bcast(info, 9, MPI_DOUBLE, owner, world);
     const int k = (int) info[8];
-    if (k == 1) report(k, info, "has a non-finite position, velocity or density (the run went unstable)");
-    else if (k == 4) report(k, info, "has a non-finite force (the run went unstable)");
+    // a non-finite state or force: an overlap is the usual cause (issue 14)
+    std::string cause = "the run went unstable";
+    if ((k == 1 || k == 4) && fluid) {
+      tagint ids[2];
+      double r, lim;
+      if (fluid->fluid_closest(ids, r, lim))
+        cause = fmt::format("particles {} and {} overlap: {:.4g} apart, closer than {} x L0 = {:.4g}; "
+                            "two particles on one site give infinite forces", ids[0], ids[1], r,
+                            fluid->fluid_overlap(), lim);
+    }
+    if (k == 1) report(k, info, fmt::format("has a non-finite position, velocity or density ({})", cause).c_str());
+    else if (k == 4) report(k, info, fmt::format("has a non-finite force ({})", cause).c_str());
     else if (k == 2)
       report(k, info, fmt::format("has density outside the limit [{}, {}] rho0 (a density jump: "
                                   "the run went unstable: dt too large or c too small for the forces)",

@@ -26,7 +26,7 @@ class FixCapsphGuard : public Fix {
   int adapt;
   double safety, fatal, dtmin, dtmax;
   double rho_lo, rho_hi;    // allowed rho / rho0
-  double *rho0;             // per type, from pair_style sph/tait (may be null)
+  class CapsphFluid *fluid; // the fluid pair style (typed lookup), may be null
   double rho0_user;
   bigint ngroup0;           // group count at setup
   int warned;

@@ -5,16 +5,18 @@
 
 #include "pair.h"
 
+#include "capsph_pair_table.h"
+
 namespace LAMMPS_NS {
 
 class PairCapsphIPF : public Pair {
  public:
   PairCapsphIPF(class LAMMPS *);
-  ~PairCapsphIPF() override;
   void compute(int, int) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
+  void setup() override;
   double init_one(int, int) override;
   double single(int, int, int, int, double, double, double, double &) override;
   void write_restart(FILE *) override;
@@ -26,20 +28,14 @@ class PairCapsphIPF : public Pair {
   void *extract(const char *, int &) override;
 
  protected:
+  CapsphTable::Table table;
+  int p_on, p_alpha;     // per type pair: on, strength alpha (J): alpha1 liquid-liquid, alpha2 liquid-solid
   double h;              // SPH smoothing length, the unit of h1 and h2
   double C, D;           // Eq. 3.24 constants (dimensionless)
   double h1f, h2f;       // h1 / h, h2 / h
-  double h1, h2;         // absolute widths of the repulsive and attractive splines
-  double inv_h2sq = 0.0; // 1 / h2^2
-  double cut_global;     // 2 max(h1 [if C != 0], h2)
-  double **alpha;        // per type pair strength (J): alpha1 liquid-liquid, alpha2 liquid-solid
-  int **active;          // 0 for 'pair_coeff I J none'
+  double cut_global;     // 2 h2, or 2 max(h1, h2) when C != 0
   int warned;            // departure warnings printed once
 
-  void allocate();
-  void derive();
-  inline double energy_force(double r, double a, double &fpair) const;
-  inline double attraction_fpair(double rsq, double a, double &evdwl, int eflag) const;
   template <bool CORE> void eval();
 };
 

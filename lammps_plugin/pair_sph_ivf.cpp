@@ -1,28 +1,28 @@
 /* capsph: pair_style sph/ivf, see pair_sph_ivf.h and docs/pair_sph_ivf.md
 
    pair_style sph/ivf
-   pair_coeff I J <L0> etastar <eta*>
-   pair_coeff I J <L0> eta <eta> slip <Ls>       eta* = eta L0 / (L0 + 2 Ls)   (Eq. 3.29)
+   pair_coeff I J <L0> etastar <eta*> [smooth f] [tangential yes|no]
+   pair_coeff I J <L0> eta <eta> slip <Ls> [...]  eta* = eta L0 / (L0 + 2 Ls)   (Eq. 3.29)
    pair_coeff I J none
 
    F_i^vis = -S eta* (v_i - v_j) / (L0/2)   for r_ij <= L0, else 0            (Eq. 3.30)
    S is the liquid-solid contact area: L0 x 1 m in 2D (so F = -2 eta* dv per metre
-   of depth), L0^2 in 3D.  Equal and opposite on j, so the reaction on a substrate
-   is part of the capillary force one sums over it.  The velocity is vest, the one
-   fix sph/xsph (and fix sph) extrapolates to the time of the force computation.
+   of depth), L0^2 in 3D.  'smooth f' replaces the hard step by A w(r/(f L0)), A normalised
+   so that a liquid column over a flat lattice gets one contact in total
+   (capsph_model.h: ivf_smooth_norm); 'tangential yes' acts on the part of v_i - v_j
+   perpendicular to r_ij (Eq. 3.28).  Equal and opposite on j.  The velocity is vest.
    With every eta* = 0 no neighbour list is requested and compute() returns at once. */
 
 #include "pair_sph_ivf.h"
 
 #include "capsph_api.h"
+#include "capsph_model.h"
 #include "capsph_util.h"
 
 #include "atom.h"
-#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
-#include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 
@@ -30,44 +30,21 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using namespace CapsphModel;
 
-PairCapsphIVF::PairCapsphIVF(LAMMPS *lmp) : Pair(lmp)
+static const char pcmd[] = "pair_coeff (sph/ivf)";
+
+PairCapsphIVF::PairCapsphIVF(LAMMPS *lmp) : Pair(lmp), table(lmp, this), any_active(0)
 {
   restartinfo = 1;
   single_enable = 0;
   writedata = 1;
-  etastar = L0 = gamma = nullptr;
-  active = nullptr;
-  any_active = 0;
-}
-
-PairCapsphIVF::~PairCapsphIVF()
-{
-  if (allocated) {
-    memory->destroy(setflag);
-    memory->destroy(cutsq);
-    memory->destroy(etastar);
-    memory->destroy(L0);
-    memory->destroy(gamma);
-    memory->destroy(active);
-  }
-}
-
-void PairCapsphIVF::allocate()
-{
-  allocated = 1;
-  const int n = atom->ntypes;
-  memory->create(setflag, n + 1, n + 1, "pair:setflag");
-  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
-  memory->create(etastar, n + 1, n + 1, "pair:etastar");
-  memory->create(L0, n + 1, n + 1, "pair:L0");
-  memory->create(gamma, n + 1, n + 1, "pair:gamma");
-  memory->create(active, n + 1, n + 1, "pair:active");
-  for (int i = 0; i <= n; i++)
-    for (int j = 0; j <= n; j++) {
-      setflag[i][j] = active[i][j] = 0;
-      etastar[i][j] = L0[i][j] = gamma[i][j] = 0.0;
-    }
+  p_on = table.add_pair("ivf");
+  p_L0 = table.add_pair("ivf_L0");
+  p_etastar = table.add_pair("etastar");
+  p_smooth = table.add_pair("ivf_smooth");
+  p_tang = table.add_pair("ivf_tangential");
+  p_gamma = table.add_pair("ivf_gamma");
 }
 
 void PairCapsphIVF::settings(int narg, char **arg)
@@ -77,49 +54,48 @@ void PairCapsphIVF::settings(int narg, char **arg)
 
 void PairCapsphIVF::coeff(int narg, char **arg)
 {
-  const char usage[] = "expected I J L0 etastar <eta*>, I J L0 eta <eta> slip <Ls>, or I J none";
-  if (narg < 3) error->all(FLERR, "Incorrect args for pair_coeff (sph/ivf): {}", usage);
-  if (!allocated) allocate();
-  int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-  const std::string pc = "pair_coeff (sph/ivf)";
-
-  double l0 = 0.0, es = 0.0;
+  const char usage[] = "expected I J L0 etastar <eta*> [smooth f] [tangential yes|no], "
+                       "I J L0 eta <eta> slip <Ls> [...], or I J none";
+  if (narg < 3) error->all(FLERR, "Incorrect args for {}: {}", pcmd, usage);
+  double l0 = 0.0, es = 0.0, f = 0.0, tang = 0.0;
+  int iarg = 3;
   if (narg == 3 && strcmp(arg[2], "none") == 0) {
     l0 = es = 0.0;
-  } else if (narg == 5 && strcmp(arg[3], "etastar") == 0) {
-    l0 = CapsphUtil::positive(FLERR, pc, "L0", arg[2], lmp, error);
-    es = CapsphUtil::nonneg(FLERR, pc, "eta*", arg[4], lmp, error);
-  } else if (narg == 7 && strcmp(arg[3], "eta") == 0 && strcmp(arg[5], "slip") == 0) {
-    l0 = CapsphUtil::positive(FLERR, pc, "L0", arg[2], lmp, error);
-    const double eta = CapsphUtil::nonneg(FLERR, pc, "eta", arg[4], lmp, error);
-    const double ls = CapsphUtil::nonneg(FLERR, pc, "slip length Ls", arg[6], lmp, error);
-    es = eta * l0 / (l0 + 2.0 * ls);    // Eq. 3.29
+  } else if (narg >= 5 && strcmp(arg[3], "etastar") == 0) {
+    l0 = CapsphUtil::positive(FLERR, pcmd, "L0", arg[2], lmp, error);
+    es = CapsphUtil::nonneg(FLERR, pcmd, "eta*", arg[4], lmp, error);
+    iarg = 5;
+  } else if (narg >= 7 && strcmp(arg[3], "eta") == 0 && strcmp(arg[5], "slip") == 0) {
+    l0 = CapsphUtil::positive(FLERR, pcmd, "L0", arg[2], lmp, error);
+    const double eta = CapsphUtil::nonneg(FLERR, pcmd, "eta", arg[4], lmp, error);
+    const double ls = CapsphUtil::nonneg(FLERR, pcmd, "slip length Ls", arg[6], lmp, error);
+    es = ivf_etastar(eta, l0, ls);    // Eq. 3.29
+    iarg = 7;
   } else {
-    error->all(FLERR, "Incorrect args for pair_coeff (sph/ivf): {}", usage);
+    error->all(FLERR, "Incorrect args for {}: {}", pcmd, usage);
   }
-
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++)
-    for (int j = MAX(jlo, i); j <= jhi; j++) {
-      etastar[i][j] = es;
-      L0[i][j] = l0;
-      active[i][j] = (es > 0.0);
-      setflag[i][j] = 1;
-      count++;
-    }
-  if (count == 0) error->all(FLERR, "Incorrect args for pair_coeff (sph/ivf): no type pair I <= J");
+  for (; narg > 3 && iarg < narg; iarg += 2) {
+    if (iarg + 2 > narg) error->all(FLERR, "{}: keyword '{}' needs a value", pcmd, arg[iarg]);
+    if (strcmp(arg[iarg], "smooth") == 0) f = CapsphUtil::positive(FLERR, pcmd, "smooth reach factor", arg[iarg + 1], lmp, error);
+    else if (strcmp(arg[iarg], "tangential") == 0) tang = CapsphUtil::parse_bool(FLERR, pcmd, "tangential", arg[iarg + 1], error);
+    else error->all(FLERR, "Incorrect args for {}: unknown keyword '{}'; {}", pcmd, arg[iarg], usage);
+  }
+  table.for_pairs(arg[0], arg[1], pcmd, [&](int i, int j) {
+    table(p_etastar, i, j) = es;
+    table(p_L0, i, j) = l0;
+    table(p_smooth, i, j) = f;
+    table(p_tang, i, j) = tang;
+    table(p_on, i, j) = es > 0.0;
+  });
 }
 
 void PairCapsphIVF::init_style()
 {
-  if (!atom->vest_flag)
-    error->all(FLERR, "pair_style sph/ivf requires atom_style sph (per-atom vest)");
+  if (!atom->vest_flag) error->all(FLERR, "pair_style sph/ivf requires atom_style sph (per-atom vest)");
   any_active = 0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j] && active[i][j]) any_active = 1;
+      if (setflag[i][j] && table(p_on, i, j) != 0.0) any_active = 1;
   // eta* = 0 everywhere: no neighbour list, nothing to compute (MODEL.md: it costs nothing)
   if (any_active) CapsphAPI::request_pair_half(this, neighbor, instance_me);
 }
@@ -129,14 +105,23 @@ double PairCapsphIVF::init_one(int i, int j)
   if (setflag[i][j] == 0)
     error->all(FLERR, "pair_style sph/ivf: coefficients for type pair {} {} are not set "
                "(pair_coeff {} {} L0 etastar <eta*>, or pair_coeff {} {} none)", i, j, i, j, i, j);
-  // contact area S over the shear thickness L0/2 (Eq. 3.27): S = L0 (2D), L0^2 (3D)
-  const double area = (domain->dimension == 3) ? L0[i][j] * L0[i][j] : L0[i][j];
-  gamma[i][j] = active[i][j] ? area * etastar[i][j] / (0.5 * L0[i][j]) : 0.0;
-  gamma[j][i] = gamma[i][j];
-  etastar[j][i] = etastar[i][j];
-  L0[j][i] = L0[i][j];
-  active[j][i] = active[i][j];
-  return active[i][j] ? L0[i][j] : 0.0;
+  const int on = table(p_on, i, j) != 0.0;
+  const double L0 = table(p_L0, i, j), f = table(p_smooth, i, j);
+  // the drag coefficient of Eqs. 3.27, 3.30, times the smooth normalisation A
+  table(p_gamma, i, j) = on ? ivf_gamma(table(p_etastar, i, j), L0, domain->dimension) : 0.0;
+  if (on && f > 0.0) table(p_gamma, i, j) *= ivf_smooth_norm(f, domain->dimension);
+  table.mirror(i, j);
+  // L0 is the liquid's spacing: it must agree with the fluid style's (typed lookup)
+  CapsphFluid *fluid = CapsphCoupling::find_fluid(lmp);
+  if (on && fluid) {
+    const int liq = fluid->fluid_solid(i) ? j : i;
+    const double spacing = fluid->fluid_spacing(liq);
+    if (spacing > 0.0)
+      CapsphCoupling::check_same(lmp, fmt::format("{} {} {}", pcmd, i, j), "L0", L0,
+                                 fmt::format("type {} of {} (its L0, or (m/rho0)^(1/d))", liq, fluid->fluid_style()),
+                                 spacing);
+  }
+  return on ? (f > 0.0 ? f * L0 : L0) : 0.0;
 }
 
 void PairCapsphIVF::compute(int eflag, int vflag)
@@ -150,29 +135,26 @@ void PairCapsphIVF::compute(int eflag, int vflag)
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  double **gamma = table.p(p_gamma), **smooth = table.p(p_smooth), **L0 = table.p(p_L0), **tang = table.p(p_tang);
 
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
     const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = xi - x[j][0];
       const double dely = yi - x[j][1];
       const double delz = zi - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       const int jtype = type[j];
-      if (rsq > cutsq[itype][jtype]) continue;    // Eq. 3.30: r <= L0
-      const double g = gamma[itype][jtype];
-      const double fx = -g * (v[i][0] - v[j][0]);
-      const double fy = -g * (v[i][1] - v[j][1]);
-      const double fz = -g * (v[i][2] - v[j][2]);
+      if (rsq > cutsq[itype][jtype]) continue;    // Eq. 3.30: r <= L0 (or the smooth reach)
+      double g = gamma[itype][jtype];
+      if (smooth[itype][jtype] > 0.0) g *= ivf_smooth_shape(sqrt(rsq) / (smooth[itype][jtype] * L0[itype][jtype]));
+      double fx, fy, fz;
+      ivf_force(g, v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2], delx, dely, delz, rsq,
+                tang[itype][jtype] != 0.0, fx, fy, fz);
       f[i][0] += fx;
       f[i][1] += fy;
       f[i][2] += fz;
@@ -187,54 +169,41 @@ void PairCapsphIVF::compute(int eflag, int vflag)
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-void *PairCapsphIVF::extract(const char *str, int &dim)
+// the drag per contact (the smooth weight gives one contact per interfacial particle)
+double PairCapsphIVF::ivf_gamma_max(int type) const
 {
-  dim = 2;
-  if (strcmp(str, "capsph/ivf_gamma") == 0) return (void *) gamma;
-  if (strcmp(str, "capsph/etastar") == 0) return (void *) etastar;
-  return nullptr;
+  double g = 0.0;
+  for (int j = 1; allocated && j <= atom->ntypes; j++)
+    if (table(p_on, type, j) != 0.0)
+      g = MAX(g, ivf_gamma(table(p_etastar, type, j), table(p_L0, type, j), domain->dimension));
+  return g;
 }
 
-void PairCapsphIVF::write_restart(FILE *fp)
+double PairCapsphIVF::ivf_L0(int i, int j) const
 {
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) {
-        const double s[2] = {L0[i][j], etastar[i][j]};
-        CapsphUtil::write_values(fp, s, 2);
-      }
-    }
+  return allocated && table(p_on, i, j) != 0.0 ? table(p_L0, i, j) : 0.0;
 }
 
-void PairCapsphIVF::read_restart(FILE *fp)
+void *PairCapsphIVF::extract(const char *str, int &dim) { return table.extract(str, dim); }
+
+void PairCapsphIVF::write_restart(FILE *fp) { table.write_restart(fp); }
+void PairCapsphIVF::read_restart(FILE *fp) { table.read_restart(fp); }
+
+std::string PairCapsphIVF::row(int i, int j) const
 {
-  allocate();
-  const int me = comm->me;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      CapsphUtil::read_values(fp, &setflag[i][j], 1, me, world, error);
-      if (setflag[i][j]) {
-        double s[2];
-        CapsphUtil::read_values(fp, s, 2, me, world, error);
-        L0[i][j] = s[0];
-        etastar[i][j] = s[1];
-        active[i][j] = (s[1] > 0.0);
-      }
-    }
+  if (table(p_on, i, j) == 0.0) return "none";
+  std::string s = fmt::format("{:.15g} etastar {:.15g}", table(p_L0, i, j), table(p_etastar, i, j));
+  if (table(p_smooth, i, j) > 0.0) s += fmt::format(" smooth {:.15g}", table(p_smooth, i, j));
+  if (table(p_tang, i, j) != 0.0) s += " tangential yes";
+  return s;
 }
 
 void PairCapsphIVF::write_data(FILE *fp)
 {
-  for (int i = 1; i <= atom->ntypes; i++)
-    if (active[i][i]) fprintf(fp, "%d %.15g etastar %.15g\n", i, L0[i][i], etastar[i][i]);
-    else fprintf(fp, "%d none\n", i);
+  table.write_data(fp, [&](int i, int j) { return row(i, j); });
 }
 
 void PairCapsphIVF::write_data_all(FILE *fp)
 {
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (active[i][j]) fprintf(fp, "%d %d %.15g etastar %.15g\n", i, j, L0[i][j], etastar[i][j]);
-      else fprintf(fp, "%d %d none\n", i, j);
+  table.write_data_all(fp, [&](int i, int j) { return row(i, j); });
 }

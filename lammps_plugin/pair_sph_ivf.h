@@ -1,16 +1,19 @@
 /* capsph: pair_style sph/ivf - interfacial viscous force between liquid and solid
-   particles (MODEL.md Eqs. 3.27-3.30): F_i = -(S / (L0/2)) eta* (v_i - v_j), r <= L0. */
+   particles (MODEL.md Eqs. 3.27-3.30): F_i = -(S / (L0/2)) eta* (v_i - v_j), r <= L0,
+   or the smooth weight normalised to one contact per interfacial particle. */
 #ifndef CAPSPH_PAIR_SPH_IVF_H
 #define CAPSPH_PAIR_SPH_IVF_H
 
 #include "pair.h"
 
+#include "capsph_coupling.h"
+#include "capsph_pair_table.h"
+
 namespace LAMMPS_NS {
 
-class PairCapsphIVF : public Pair {
+class PairCapsphIVF : public Pair, public CapsphIVF {
  public:
   PairCapsphIVF(class LAMMPS *);
-  ~PairCapsphIVF() override;
   void compute(int, int) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
@@ -22,14 +25,15 @@ class PairCapsphIVF : public Pair {
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
 
- protected:
-  double **etastar;    // per type pair interfacial viscosity eta* (Pa s)
-  double **L0;         // per type pair particle spacing: the force acts for r <= L0
-  double **gamma;      // drag coefficient: 2 eta* (2D, per metre of depth), 2 eta* L0 (3D)
-  int **active;
-  int any_active;      // 0: every eta* is zero, the style costs nothing
+  // CapsphIVF
+  double ivf_gamma_max(int type) const override;
+  double ivf_L0(int itype, int jtype) const override;
 
-  void allocate();
+ protected:
+  CapsphTable::Table table;
+  int p_on, p_L0, p_etastar, p_smooth, p_tang, p_gamma;   // p_gamma: the drag coefficient (init_one)
+  int any_active;    // 0: every eta* is zero, the style costs nothing
+  std::string row(int i, int j) const;
 };
 
 }    // namespace LAMMPS_NS

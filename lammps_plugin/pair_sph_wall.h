@@ -5,12 +5,13 @@
 
 #include "pair.h"
 
+#include "capsph_pair_table.h"
+
 namespace LAMMPS_NS {
 
 class PairCapsphWall : public Pair {
  public:
   PairCapsphWall(class LAMMPS *);
-  ~PairCapsphWall() override;
   void compute(int, int) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
@@ -23,13 +24,12 @@ class PairCapsphWall : public Pair {
   void write_data_all(FILE *) override;
 
  protected:
-  double **K, **betaw, **hw;    // per type pair: K (m^2/s^2), beta_w, h_w (m)
-  double **mu;                  // 2 m_i m_j / (m_i + m_j)
-  int **active;
+  CapsphTable::Table table;
+  int p_on, p_K, p_beta, p_hw, p_pre;    // per type pair: on, K (m^2/s^2), beta_w, h_w (m), mu K/beta_w
   double K_default, beta_default, hw_default;    // from the pair_style line
 
-  void allocate();
-  inline double energy_force(int, int, double, double &) const;
+  inline double energy_force(int, int, double, double &, bool) const;
+  std::string row(int i, int j) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -1,0 +1,387 @@
+/* capsph: the force loop of the SPH fluid (pair_style sph/tait and sph/capillary).
+   ONE pass over ONE half neighbour list, re-ordered once per rebuild into runs of one
+   j type (CapsphFluidBase::sort_list), so that each run reads one coefficient set and
+   the pair kind is data, never a branch.  Per pair, one square root and:
+     continuity (Eq. 3.15), pressure + Monaghan viscosity (Eqs. 3.16-3.19, 3.31), the XSPH
+     sum (Eq. 3.20), delta-SPH (Molteni & Colagrossi 2009), the IPF (Eqs. 3.24-3.26), the
+     IVF (Eqs. 3.27-3.30) and the wall force (Monaghan & Kajtar 2009),
+   every formula from capsph_model.h.  The loop is templated on the kernel, the dimension,
+   the IPF core (C != 0), delta-SPH and the solid terms (IVF, wall: only in runs whose
+   type pair has them), so that a term that is off costs nothing.  The fast path computes
+   a chunk of pairs with `omp simd` (gathers), then adds the j parts; steps that tally
+   energy or a per-pair virial take the scalar path with the same pair function. */
+
+#include "capsph_fluid_base.h"
+
+#include "capsph_api.h"
+#include "capsph_model.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace CapsphModel;
+
+namespace {
+
+struct Consts {
+  double h, ih, ihsq, norm, gnorm, eps_h2;      // kernel: q = r/h, W = norm f, fw = gnorm g
+  double C, D, h1, h2, ih2, ih2sq;              // IPF globals
+};
+
+struct IAtom {
+  double x, y, z, vx, vy, vz, rho, pf, V;       // V = m_i / rho_i (delta-SPH)
+};
+
+struct PairOut {
+  double fpair;               // central force / r: F_ij = fpair r_ij
+  double fvx, fvy, fvz;       // the IVF (non-central)
+  double drho_i, drho_j;      // continuity (+ delta-SPH) of i and j
+  double wx;                  // XSPH weight w of Eq. 3.20 (0 for pairs with a solid)
+  double evdwl;               // IPF + wall energy (ENERGY only)
+};
+
+/* every term of one pair, from capsph_model.h; all cutoffs are multipliers or vanish
+   by themselves at the cutoff (compact splines), so the body has no branch */
+template <class K, int IPF, bool DELTA, bool SOLID, bool ENERGY>
+inline void fluid_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom &a, double dx,
+                       double dy, double dz, double rsq, double dvx, double dvy, double dvz,
+                       double rhoj, double pfj, PairOut &o)
+{
+  const double r = std::sqrt(rsq);
+  // SPH: W and fw = (dW/dr)/r of the kernel, inside its support only
+  double wf, wg;
+  K::eval(r * k.ih, rsq * k.ihsq, wf, wg);
+  const double in = rsq < c.cut_sph_sq ? 1.0 : 0.0;
+  const double W = in * k.norm * wf;
+  const double fw = in * k.gnorm * wg;
+  const double vdotr = dvx * dx + dvy * dy + dvz * dz;
+  const double inv_rhobar = 2.0 / (a.rho + rhoj);
+  const double inv_den = 1.0 / (rsq + k.eps_h2);
+  // the pressure terms the pair sees (liquid, mirrored into a solid, floored at a wall)
+  const double pi_ = std::max(c.wii * a.pf + c.wij * pfj, c.pmin);
+  const double pj_ = std::max(c.wji * a.pf + c.wjj * pfj, c.pmin);
+  const double piij = monaghan_pi(vdotr, k.h, inv_den, c.ac, c.beta, inv_rhobar);
+  double fpair = sph_fpair(c.mi, c.mj, pi_, pj_, piij, fw);
+  o.drho_i = continuity_rate(c.mj, vdotr, fw);
+  o.drho_j = continuity_rate(c.mi, vdotr, fw);
+  o.wx = c.xsph * xsph_weight(W, inv_rhobar);
+  if (DELTA) {
+    o.drho_i += delta_rate(c.dhc, a.rho, rhoj, c.mj / rhoj, fw, rsq, inv_den);
+    o.drho_j += delta_rate(c.dhc, rhoj, a.rho, a.V, fw, rsq, inv_den);
+  }
+  // IPF (IPF = 0 none, 1 attraction alone, 2 with the core): zero beyond 2 h2
+  // (2 max(h1, h2) with the core) by the spline itself
+  o.evdwl = 0.0;
+  if (IPF == 2) {
+    double fi;
+    const double e = ipf_energy_force(r, c.alpha_ipf, k.C, k.D, k.h1, k.h2, fi);
+    fpair += fi;
+    if (ENERGY) o.evdwl = e;
+  } else if (IPF == 1) {
+    const double q2 = r * k.ih2;
+    double e = 0.0;
+    fpair += ipf_attraction_fpair(q2, rsq * k.ih2sq, c.alpha_ipf * k.D, k.ih2sq, e, ENERGY);
+    if (ENERGY) o.evdwl = e;
+  }
+  o.fvx = o.fvy = o.fvz = 0.0;
+  if (SOLID) {
+    // IVF: the hard step r <= L0 of Eq. 3.30, or the smooth normalised weight
+    const double gw = c.inv_reach > 0.0 ? c.gamma * ivf_smooth_shape(r * c.inv_reach)
+                                        : (rsq <= c.cut_ivf_sq ? c.gamma : 0.0);
+    ivf_force(gw, dvx, dvy, dvz, dx, dy, dz, rsq, c.tangential != 0.0, o.fvx, o.fvy, o.fvz);
+    // wall force: Wt vanishes at r = 2 h_w; pre = 0 for pairs without it
+    double fwl;
+    const double e = wall_energy_force(r, rsq, c.wall_pre, c.inv_hw, fwl, ENERGY && c.wall_pre != 0.0);
+    fpair += c.wall_pre != 0.0 ? fwl : 0.0;
+    if (ENERGY) o.evdwl += e;
+  }
+  o.fpair = fpair;
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+void CapsphFluidBase::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_arrays();
+  if (pc_dirty) build_pair_table();
+  if (neighbor->ago == 0 || sorted_inum != list->inum) sort_list();
+
+  // P_i / rho_i^2 for local and ghost atoms (Eq. 3.16 + 6.1; ghost rho comes with atom_style sph)
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  const double *typeset = table.t(t_typeset), *rho0 = table.t(t_rho0), *c = table.t(t_c);
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    const int t = type[i];
+    pfac[i] = typeset[t] != 0.0 ? tait_pfac(rho[i], rho0[t], tait_B(c[t], rho0[t]), floor_mode) : 0.0;
+  }
+  if (xsph_flag) {
+    const int n = force->newton_pair ? nall : atom->nlocal;
+    for (int i = 0; i < n; i++) xsph[i][0] = xsph[i][1] = xsph[i][2] = 0.0;
+  }
+
+  const int tally = eflag_either || vflag_either;
+  switch (kernel) {
+    case GAUSSIAN: eval_kernel<Gaussian>(tally); break;
+    case WENDLAND2: eval_kernel<Wendland2>(tally); break;
+    default: eval_kernel<Cubic>(tally); break;
+  }
+
+  if (xsph_flag && force->newton_pair) CapsphAPI::reverse_comm_pair(this, comm);
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+template <class K> void CapsphFluidBase::eval_kernel(int tally)
+{
+  bool ipf_any = false, solid_any = false;
+  for (const auto &q : pc) {
+    ipf_any = ipf_any || q.alpha_ipf != 0.0;
+    solid_any = solid_any || q.solid_terms;
+  }
+  const int ipf = ipf_any ? (ipf_C != 0.0 ? 2 : 1) : 0;
+  if (tally) {
+    if (ipf == 2) eval_tally<K, 2>();
+    else eval_tally<K, 1>();
+    return;
+  }
+  const int inum = list->inum;
+  const bool dlt = delta > 0.0;
+  // one instance per (z or not, IPF form, delta-SPH, solid terms anywhere); DIM = 2 drops z
+  // (2D with every atom at one z), DIM = 3 keeps it (3D, or 2D with atoms off one z)
+#define CAPSPH_EVAL(DIM, IPF)                                                    \
+  do {                                                                           \
+    if (dlt) {                                                                   \
+      if (solid_any) eval_fast<K, DIM, IPF, true, true>(0, inum);                \
+      else eval_fast<K, DIM, IPF, true, false>(0, inum);                         \
+    } else {                                                                     \
+      if (solid_any) eval_fast<K, DIM, IPF, false, true>(0, inum);               \
+      else eval_fast<K, DIM, IPF, false, false>(0, inum);                        \
+    }                                                                            \
+  } while (0)
+  if (!flat) {
+    if (ipf == 2) CAPSPH_EVAL(3, 2);
+    else if (ipf == 1) CAPSPH_EVAL(3, 1);
+    else CAPSPH_EVAL(3, 0);
+  } else {
+    if (ipf == 2) CAPSPH_EVAL(2, 2);
+    else if (ipf == 1) CAPSPH_EVAL(2, 1);
+    else CAPSPH_EVAL(2, 0);
+  }
+#undef CAPSPH_EVAL
+}
+
+static Consts loop_consts(int kernel, double h, int dim, double C, double D, double h1f, double h2f)
+{
+  Consts k;
+  k.h = h;
+  k.ih = 1.0 / h;
+  k.ihsq = k.ih * k.ih;
+  k.norm = kernel_norm(kernel, h, dim);
+  k.gnorm = k.norm * k.ihsq;
+  k.eps_h2 = 0.01 * h * h;    // Eq. 3.19
+  k.C = C;
+  k.D = D;
+  k.h1 = h1f * h;
+  k.h2 = h2f * h;
+  k.ih2 = 1.0 / k.h2;
+  k.ih2sq = k.ih2 * k.ih2;
+  return k;
+}
+
+/* ----------------------------------------------------------------------
+   fast path: per run of one j type, chunks of pairs computed with omp simd into
+   buffers (the i sums reduced in registers), then the j parts added
+------------------------------------------------------------------------- */
+
+template <class K, int DIM, int IPF, bool DELTA, bool SOLID>
+void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
+{
+  const double *const __restrict xx = atom->x[0];
+  const double *const __restrict vv = atom->vest[0];
+  double *const __restrict ff = atom->f[0];
+  const double *const __restrict rho = atom->rho;
+  double *const __restrict drho = atom->drho;
+  const double *const __restrict pf = pfac;
+  double *const __restrict xs = xsph[0];
+  const int *const __restrict type = atom->type;
+  const int *const __restrict ilist = list->ilist;
+  const int *const __restrict js_all = jsorted.data();
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int do_xsph = xsph_flag;
+  const int n1 = atom->ntypes + 1;
+  const Consts k = loop_consts(kernel, h, domain->dimension, ipf_C, ipf_D, ipf_h1f, ipf_h2f);
+
+  constexpr int CH = 64;
+  alignas(64) double bfx[CH], bfy[CH], bfz[CH], bdr[CH], bsx[CH], bsy[CH], bsz[CH];
+
+  for (int ii = ii_begin; ii < ii_end; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    IAtom a;
+    a.x = xx[3 * i];
+    a.y = xx[3 * i + 1];
+    a.z = xx[3 * i + 2];
+    a.vx = vv[3 * i];
+    a.vy = vv[3 * i + 1];
+    a.vz = vv[3 * i + 2];
+    a.rho = rho[i];
+    a.pf = pf[i];
+    a.V = atom->mass[itype] / a.rho;
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, sxi = 0.0, syi = 0.0, szi = 0.0;
+
+    for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
+      const CapsphPairCoeff c = pc[itype * n1 + seg[3 * s]];
+      const bool solid_run = SOLID && c.solid_terms;
+      for (int b = seg[3 * s + 1]; b < seg[3 * s + 2]; b += CH) {
+        const int m = std::min(CH, seg[3 * s + 2] - b);
+        const int *const __restrict js = js_all + b;
+        if (solid_run) {
+          for (int q = 0; q < m; q++) {    // runs with the IVF or the wall force: few pairs
+            const int j = js[q];
+            const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+            const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+            const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
+            const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
+            PairOut o;
+            fluid_pair<K, IPF, DELTA, true, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
+                                                     dvx, dvy, dvz, rho[j], pf[j], o);
+            bfx[q] = dx * o.fpair + o.fvx;
+            bfy[q] = dy * o.fpair + o.fvy;
+            bfz[q] = dz * o.fpair + o.fvz;
+            bdr[q] = o.drho_j;
+            bsx[q] = c.mi * o.wx * dvx;
+            bsy[q] = c.mi * o.wx * dvy;
+            bsz[q] = c.mi * o.wx * dvz;
+            fxi += bfx[q];
+            fyi += bfy[q];
+            fzi += bfz[q];
+            drhoi += o.drho_i;
+            sxi -= c.mj * o.wx * dvx;
+            syi -= c.mj * o.wx * dvy;
+            szi -= c.mj * o.wx * dvz;
+          }
+        } else {
+#pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi)
+          for (int q = 0; q < m; q++) {
+            const int j = js[q];
+            const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+            const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+            const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
+            const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
+            PairOut o;
+            fluid_pair<K, IPF, DELTA, false, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
+                                                      dvx, dvy, dvz, rho[j], pf[j], o);
+            bfx[q] = dx * o.fpair;
+            bfy[q] = dy * o.fpair;
+            bfz[q] = dz * o.fpair;
+            bdr[q] = o.drho_j;
+            bsx[q] = c.mi * o.wx * dvx;
+            bsy[q] = c.mi * o.wx * dvy;
+            bsz[q] = c.mi * o.wx * dvz;
+            fxi += bfx[q];
+            fyi += bfy[q];
+            fzi += bfz[q];
+            drhoi += o.drho_i;
+            sxi -= c.mj * o.wx * dvx;
+            syi -= c.mj * o.wx * dvy;
+            szi -= c.mj * o.wx * dvz;
+          }
+        }
+        // the j parts (Newton's third law); the j of one i are distinct
+        for (int q = 0; q < m; q++) {
+          const int j = js[q];
+          if (!newton_pair && j >= nlocal) continue;
+          ff[3 * j] -= bfx[q];
+          ff[3 * j + 1] -= bfy[q];
+          if (DIM == 3) ff[3 * j + 2] -= bfz[q];
+          drho[j] += bdr[q];
+          if (do_xsph) {
+            xs[3 * j] += bsx[q];
+            xs[3 * j + 1] += bsy[q];
+            if (DIM == 3) xs[3 * j + 2] += bsz[q];
+          }
+        }
+      }
+    }
+    ff[3 * i] += fxi;
+    ff[3 * i + 1] += fyi;
+    if (DIM == 3) ff[3 * i + 2] += fzi;
+    drho[i] += drhoi;
+    if (do_xsph) {
+      xs[3 * i] += sxi;
+      xs[3 * i + 1] += syi;
+      if (DIM == 3) xs[3 * i + 2] += szi;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   steps that tally energy or a per-pair virial: the same pair function, scalar,
+   every term on (zero coefficients give zeros), ev_tally per pair
+------------------------------------------------------------------------- */
+
+template <class K, int IPF> void CapsphFluidBase::eval_tally()
+{
+  double **x = atom->x, **v = atom->vest, **f = atom->f;
+  const double *rho = atom->rho;
+  double *drho = atom->drho;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int n1 = atom->ntypes + 1;
+  const Consts k = loop_consts(kernel, h, domain->dimension, ipf_C, ipf_D, ipf_h1f, ipf_h2f);
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = type[i];
+    const IAtom a = {x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], rho[i], pfac[i],
+                     atom->mass[itype] / rho[i]};
+    for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
+      const CapsphPairCoeff &c = pc[itype * n1 + seg[3 * s]];
+      for (int q = seg[3 * s + 1]; q < seg[3 * s + 2]; q++) {
+        const int j = jsorted[q];
+        const double dx = a.x - x[j][0], dy = a.y - x[j][1], dz = a.z - x[j][2];
+        const double dvx = a.vx - v[j][0], dvy = a.vy - v[j][1], dvz = a.vz - v[j][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        PairOut o;
+        fluid_pair<K, IPF, true, true, true>(k, c, a, dx, dy, dz, rsq, dvx, dvy, dvz, rho[j], pfac[j], o);
+        const double fx = dx * o.fpair + o.fvx, fy = dy * o.fpair + o.fvy, fz = dz * o.fpair + o.fvz;
+        f[i][0] += fx;
+        f[i][1] += fy;
+        f[i][2] += fz;
+        drho[i] += o.drho_i;
+        if (xsph_flag) {
+          xsph[i][0] -= c.mj * o.wx * dvx;
+          xsph[i][1] -= c.mj * o.wx * dvy;
+          xsph[i][2] -= c.mj * o.wx * dvz;
+        }
+        if (newton_pair || j < nlocal) {
+          f[j][0] -= fx;
+          f[j][1] -= fy;
+          f[j][2] -= fz;
+          drho[j] += o.drho_j;
+          if (xsph_flag) {
+            xsph[j][0] += c.mi * o.wx * dvx;
+            xsph[j][1] += c.mi * o.wx * dvy;
+            xsph[j][2] += c.mi * o.wx * dvz;
+          }
+        }
+        ev_tally(i, j, nlocal, newton_pair, o.evdwl, 0.0, o.fpair, dx, dy, dz);
+        if (o.fvx != 0.0 || o.fvy != 0.0 || o.fvz != 0.0)
+          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, o.fvx, o.fvy, o.fvz, dx, dy, dz);
+      }
+    }
+  }
+}

@@ -1,0 +1,344 @@
+/* capsph: the model's equations, one named inline function per equation of
+   /work/shared/MODEL.md (thesis equation numbers).  Every style, compute and fix of
+   the plugin calls these and writes no formula of its own; docs/README.md indexes
+   equation -> function -> file.  Where MODEL.md corrects the thesis, the comment says so.
+
+   Conventions of the pair loops: r_ij = x_i - x_j, v_ij = v_i - v_j, and every SPH
+   kernel is W(r, h) = sigma_d / h^d f(q), q = r/h, so that
+     W          = norm f(q),                 norm = sigma_d / h^d
+     (dW/dr)/r  = norm / h^2 g(q),           g = f'(q)/q
+     grad_i W_ij = ((dW/dr)/r) r_ij          ("fw" below). */
+#ifndef CAPSPH_MODEL_H
+#define CAPSPH_MODEL_H
+
+#include <cmath>
+#include <cstring>
+
+namespace CapsphModel {
+
+/* ======================================================================
+   Kernels (MODEL.md "Kernel", Eq. 3.7; Wendland C2; cubic spline)
+   ====================================================================== */
+
+enum KernelKind { GAUSSIAN = 0, WENDLAND2 = 1, CUBIC = 2 };
+
+/* The M4 cubic spline, s(q) = 1 - 1.5 q^2 + 0.75 q^3 (q <= 1), 0.25 (2 - q)^3 (1 < q <= 2),
+   0 beyond, and g = s'(q)/q (no division on the near branch).  It is both the cubic SPH
+   kernel (Monaghan & Lattanzio) and the dimensionless IPF spline We of Eq. 3.26. */
+inline void cubic_spline(double q, double qsq, double &s, double &g)
+{
+  // written with selects only (no branch, no division by 0), so that loops vectorise
+  const double a = q < 2.0 ? 2.0 - q : 0.0;
+  const double inv_q = 1.0 / (q > 1.0 ? q : 1.0);
+  const bool near = q <= 1.0;
+  s = near ? 1.0 - 1.5 * qsq + 0.75 * qsq * q : 0.25 * a * a * a;
+  g = near ? -3.0 + 2.25 * q : -0.75 * a * a * inv_q;
+}
+
+/* Gaussian, Eq. 3.7 corrected (MODEL.md): W = exp(-q^2) / (pi h^2) in 2D, / (pi^1.5 h^3) in 3D;
+   the thesis prints 1/(h sqrt(pi)), the 1D factor.  Truncated at 3h by default (the cut loses
+   1.2e-4 of the normalisation in 2D, 4.4e-4 in 3D).  f = exp(-q^2), g = -2 exp(-q^2). */
+struct Gaussian {
+  static double sigma(int dim) { return dim == 3 ? 1.0 / (M_PI * std::sqrt(M_PI)) : 1.0 / M_PI; }
+  static double default_support() { return 3.0; }
+  static inline void eval(double /*q*/, double qsq, double &f, double &g)
+  {
+    f = std::exp(-qsq);
+    g = -2.0 * f;
+  }
+};
+
+/* Wendland C2, support 2h: f = (1 - q/2)^4 (1 + 2q), g = f'(q)/q = -5 (1 - q/2)^3;
+   sigma = 7/(4 pi) (2D), 21/(16 pi) (3D).  Polynomial in q: no pow, no division. */
+struct Wendland2 {
+  static double sigma(int dim) { return dim == 3 ? 21.0 / (16.0 * M_PI) : 7.0 / (4.0 * M_PI); }
+  static double default_support() { return 2.0; }
+  static inline void eval(double q, double /*qsq*/, double &f, double &g)
+  {
+    const double a = q < 2.0 ? 1.0 - 0.5 * q : 0.0;
+    const double a3 = a * a * a;
+    f = a3 * a * (1.0 + 2.0 * q);
+    g = -5.0 * a3;
+  }
+};
+
+/* Cubic spline (Monaghan & Lattanzio), support 2h; sigma = 10/(7 pi) (2D), 1/pi (3D). */
+struct Cubic {
+  static double sigma(int dim) { return dim == 3 ? 1.0 / M_PI : 10.0 / (7.0 * M_PI); }
+  static double default_support() { return 2.0; }
+  static inline void eval(double q, double qsq, double &f, double &g) { cubic_spline(q, qsq, f, g); }
+};
+
+inline int kernel_from_name(const char *name)
+{
+  if (strcmp(name, "gaussian") == 0) return GAUSSIAN;
+  if (strcmp(name, "wendland2") == 0 || strcmp(name, "wendland") == 0) return WENDLAND2;
+  if (strcmp(name, "cubic") == 0) return CUBIC;
+  return -1;
+}
+
+inline const char *kernel_name(int kind)
+{
+  return kind == GAUSSIAN ? "gaussian" : (kind == WENDLAND2 ? "wendland2" : "cubic");
+}
+
+inline double kernel_sigma(int kind, int dim)
+{
+  return kind == GAUSSIAN ? Gaussian::sigma(dim) : (kind == WENDLAND2 ? Wendland2::sigma(dim) : Cubic::sigma(dim));
+}
+
+inline double kernel_default_support(int kind)
+{
+  return kind == GAUSSIAN ? Gaussian::default_support()
+                          : (kind == WENDLAND2 ? Wendland2::default_support() : Cubic::default_support());
+}
+
+// norm = sigma_d / h^d: W = norm f(q), (dW/dr)/r = norm / h^2 g(q)
+inline double kernel_norm(int kind, double h, int dim)
+{
+  return kernel_sigma(kind, dim) / (dim == 3 ? h * h * h : h * h);
+}
+
+/* ======================================================================
+   Equation of state (Eq. 3.16 with the floor of Eq. 6.1)
+   ====================================================================== */
+
+// floor modes: none; the EOS input floored (rho* = max(rho, rho0)); the density reset (Eq. 6.1
+// as printed: rho_i := rho0 when rho_i < rho0, applied by fix sph/xsph; the EOS is floored too)
+enum FloorMode { FLOOR_NO = 0, FLOOR_EOS = 1, FLOOR_RESET = 2 };
+
+// Eq. 3.16, B = c^2 rho0 / 7: the thesis prints c^2 rho0/eps with eps = 7 (MODEL.md)
+inline double tait_B(double c, double rho0) { return c * c * rho0 / 7.0; }
+
+// Eq. 3.16 + 6.1: P = B [(rho*/rho0)^7 - 1], rho* = max(rho, rho0) with a floor, else rho
+inline double tait_pressure(double rho, double rho0, double B, int floor)
+{
+  const double rs = (floor != FLOOR_NO && rho < rho0) ? rho0 : rho;
+  const double x = rs / rho0;
+  const double x3 = x * x * x;
+  return B * (x3 * x3 * x - 1.0);
+}
+
+// P / rho^2, the per-particle factor of the momentum equation (Eq. 3.31)
+inline double tait_pfac(double rho, double rho0, double B, int floor)
+{
+  return tait_pressure(rho, rho0, B, floor) / (rho * rho);
+}
+
+// Eq. 6.1 as printed (floor reset): the density itself is reset to rho0 when below
+inline double density_reset(double rho, double rho0) { return rho < rho0 ? rho0 : rho; }
+
+/* ======================================================================
+   Momentum, continuity, artificial viscosity, XSPH (Eqs. 3.15, 3.17-3.20, 3.31)
+   ====================================================================== */
+
+/* Eq. 3.19: mu_ij = h v_ij.r_ij / (r_ij^2 + 0.01 h^2); inv_den = 1 / (r_ij^2 + 0.01 h^2)
+   (shared with delta_rate) */
+inline double monaghan_mu(double h, double vdotr, double inv_den) { return h * vdotr * inv_den; }
+
+/* Eqs. 3.17-3.18: Pi_ij = (-alpha cbar mu + beta mu^2) / rhobar for approaching pairs
+   (v_ij.r_ij < 0), else 0, written without a branch (mu = 0 for receding pairs).
+   alpha_cbar = alpha cbar_ij; inv_rhobar = 1 / rhobar_ij = 2 / (rho_i + rho_j). */
+inline double monaghan_pi(double vdotr, double h, double inv_den, double alpha_cbar, double beta,
+                          double inv_rhobar)
+{
+  const double mu = monaghan_mu(h, vdotr < 0.0 ? vdotr : 0.0, inv_den);
+  return (-alpha_cbar * mu + beta * mu * mu) * inv_rhobar;
+}
+
+// Eq. 3.31, SPH part: f_i = fpair r_ij with fpair = -m_i m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) fw
+inline double sph_fpair(double mi, double mj, double pfi, double pfj, double piij, double fw)
+{
+  return -mi * mj * (pfi + pfj + piij) * fw;
+}
+
+// Eq. 3.15: drho_i/dt += m_j v_ij . grad_i W_ij = m_j (v_ij . r_ij) fw
+inline double continuity_rate(double mj, double vdotr, double fw) { return mj * vdotr * fw; }
+
+/* Eq. 3.20 in the standard Monaghan sign (MODEL.md corrects the thesis's v_i - v_j):
+   xsph_i += m_j w (v_j - v_i),  w = 2 W_ij / (rho_i + rho_j) = W_ij / rhobar_ij */
+inline double xsph_weight(double W, double inv_rhobar) { return W * inv_rhobar; }
+
+/* Density diffusion (delta-SPH), Molteni & Colagrossi (2009):
+     drho_i/dt += 2 delta h c_ij (rho_j - rho_i) (r_ji . grad_i W_ij) / (r_ij^2 + 0.01 h^2) m_j/rho_j
+   with r_ji . grad_i W_ij = -fw r^2.  dhc = delta h c_ij, Vj = m_j / rho_j,
+   inv_den = 1 / (r^2 + 0.01 h^2).  The pair's two terms satisfy V_i t_i + V_j t_j = 0:
+   sum_i V_i drho_i is conserved (liquid-liquid pairs only). */
+inline double delta_rate(double dhc, double rhoi, double rhoj, double Vj, double fw, double rsq,
+                         double inv_den)
+{
+  return 2.0 * dhc * (rhoj - rhoi) * (-fw * rsq) * inv_den * Vj;
+}
+
+/* ======================================================================
+   Inter-particle force (Eqs. 3.24-3.26), after Li et al. 2018
+   ====================================================================== */
+
+/* Eq. 3.24-3.25 for one pair of strength a: returns U(r) = a [C We(r/h1) - D We(r/h2)] and
+   sets fpair = -(dU/dr)/r (F_ij = fpair r_ij).  We = cubic_spline, dimensionless (MODEL.md:
+   no kernel normalisation inside U). */
+inline double ipf_energy_force(double r, double a, double C, double D, double h1, double h2,
+                               double &fpair)
+{
+  double we1 = 0.0, g1 = 0.0, we2, g2;
+  if (C != 0.0) {
+    const double q1 = r / h1;
+    cubic_spline(q1, q1 * q1, we1, g1);
+  }
+  const double q2 = r / h2;
+  cubic_spline(q2, q2 * q2, we2, g2);
+  // dWe/dr / r = g / h^2
+  fpair = -a * (C * g1 / (h1 * h1) - D * g2 / (h2 * h2));
+  return a * (C * we1 - D * we2);
+}
+
+/* Eq. 3.24-3.25 with C = 0 (the attraction alone): fpair = a D g(q) / h2^2, q = r/h2,
+   from q and q^2; the energy -a D We(q) only when asked.  aD = a D, inv_h2sq = 1/h2^2. */
+inline double ipf_attraction_fpair(double q, double qsq, double aD, double inv_h2sq, double &evdwl,
+                                   bool energy)
+{
+  double we, g;
+  cubic_spline(q, qsq, we, g);
+  if (energy) evdwl = -aD * we;
+  return aD * g * inv_h2sq;
+}
+
+/* ======================================================================
+   Interfacial viscous force (Eqs. 3.27-3.30)
+   ====================================================================== */
+
+// Eq. 3.29: eta* = eta L0 / (L0 + 2 Ls)
+inline double ivf_etastar(double eta, double L0, double Ls) { return eta * L0 / (L0 + 2.0 * Ls); }
+
+/* Eqs. 3.27, 3.30: the drag coefficient g = S eta* / (L0/2), S the contact area, L0 x 1 m in
+   2D (g = 2 eta*, per metre of depth), L0^2 in 3D (g = 2 eta* L0); F_i = -g (v_i - v_j). */
+inline double ivf_gamma(double etastar, double L0, int dim)
+{
+  const double area = dim == 3 ? L0 * L0 : L0;
+  return area * etastar / (0.5 * L0);
+}
+
+/* The smooth IVF weight w(s) = (1 - s)^4 (1 + 4 s) for s = r / (f L0) < 1, else 0 (the
+   Wendland C2 shape of 3D: smooth, compactly supported, w(0) = 1). */
+inline double ivf_smooth_shape(double s)
+{
+  if (s >= 1.0) return 0.0;
+  const double a = 1.0 - s;
+  const double a2 = a * a;
+  return a2 * a2 * (1.0 + 4.0 * s);
+}
+
+/* Normalisation A of the smooth IVF (F_i = -g A w(r/(f L0)) (v_i - v_j)), so that on the ideal
+   geometry the weights of one liquid column add up to one contact, the same total wall shear
+   stress as Eq. 3.30's hard step (which gives exactly one contact there, at r = L0):
+     a square lattice of liquid, spacing L0, above a flat square lattice of solid, spacing L0,
+     the first liquid row L0 above the last solid row, columns aligned.  Liquid rows k >= 1 of
+     one column sit at height k L0 over the solid surface; solid particles at depth m L0
+     (m >= 0) and lateral offsets n L0 (n in Z in 2D, (n1, n2) in Z^2 in 3D), so
+       1 / A = sum_{k >= 1} sum_{m >= 0} sum_n w( sqrt(|n|^2 + (k + m)^2) / f )
+   (dimensionless: every length in units of L0; the sum is finite, w = 0 beyond s = 1).
+   For f = 2 in 2D only k + m = 1 and |n| <= 1 contribute: 1/A = w(1/2) + 2 w(sqrt(2)/2). */
+inline double ivf_smooth_norm(double f, int dim)
+{
+  const int nmax = (int) std::ceil(f) + 1;
+  double sum = 0.0;
+  for (int kz = 1; kz <= nmax; kz++) {          // kz = k + m, the vertical distance in L0
+    const double mult = (double) kz;            // the pairs (k >= 1, m >= 0) with k + m = kz
+    for (int n1 = -nmax; n1 <= nmax; n1++) {
+      const int n2lo = dim == 3 ? -nmax : 0, n2hi = dim == 3 ? nmax : 0;
+      for (int n2 = n2lo; n2 <= n2hi; n2++) {
+        const double r = std::sqrt((double) (n1 * n1 + n2 * n2 + kz * kz));
+        sum += mult * ivf_smooth_shape(r / f);
+      }
+    }
+  }
+  return sum > 0.0 ? 1.0 / sum : 0.0;
+}
+
+/* Eq. 3.30 (tangential = false) or Eq. 3.28's tangential shear (tangential = true: the part of
+   v_ij perpendicular to r_ij): F_i = -gw dv, gw = g (hard step) or g A w (smooth). */
+inline void ivf_force(double gw, double dvx, double dvy, double dvz, double delx, double dely,
+                      double delz, double rsq, bool tangential, double &fx, double &fy, double &fz)
+{
+  if (tangential && rsq > 0.0) {
+    const double s = (dvx * delx + dvy * dely + dvz * delz) / rsq;
+    dvx -= s * delx;
+    dvy -= s * dely;
+    dvz -= s * delz;
+  }
+  fx = -gw * dvx;
+  fy = -gw * dvy;
+  fz = -gw * dvz;
+}
+
+/* ======================================================================
+   Repulsive boundary force (MODEL.md, after Monaghan & Kajtar 2009)
+   F_ij / m_i = (K / beta_w) (r_ij / r^2) Wt(r / h_w) 2 m_j / (m_i + m_j)
+   ====================================================================== */
+
+// Wt(q) = (1 + 2.5 q + 2 q^2)(2 - q)^5 for q < 2, else 0
+inline double mk_wall(double q)
+{
+  if (q >= 2.0) return 0.0;
+  const double a = 2.0 - q;
+  const double a2 = a * a;
+  return (1.0 + 2.5 * q + 2.0 * q * q) * a2 * a2 * a;
+}
+
+/* G(q) = integral_q^2 Wt(s)/s ds, so that F(r) = pre Wt(q)/r derives from U(r) = pre G(r/h_w).
+   Wt(s) = 32 - 56 s^2 + 70 s^4 - 56 s^5 + 17.5 s^6 - 2 s^7 = sum_k a_k s^k, so
+   G(q) = a_0 ln(2/q) + sum_{k>=1} a_k (2^k - q^k)/k. */
+inline double mk_wall_potential(double q)
+{
+  if (q >= 2.0) return 0.0;
+  static const double a[8] = {32.0, 0.0, -56.0, 0.0, 70.0, -56.0, 17.5, -2.0};
+  double g = a[0] * std::log(2.0 / q);
+  double qk = 1.0, tk = 1.0;
+  for (int k = 1; k < 8; k++) {
+    qk *= q;
+    tk *= 2.0;
+    g += a[k] * (tk - qk) / k;
+  }
+  return g;
+}
+
+// the prefactor pre = mu K / beta_w, mu = 2 m_i m_j / (m_i + m_j)
+inline double wall_prefactor(double K, double beta_w, double mi, double mj)
+{
+  return 2.0 * mi * mj / (mi + mj) * K / beta_w;
+}
+
+// returns U(r) = pre G(r/h_w) (if energy) and sets fpair = F/r = pre Wt(q) / r^2
+inline double wall_energy_force(double r, double rsq, double pre, double inv_hw, double &fpair,
+                                bool energy)
+{
+  const double q = r * inv_hw;
+  fpair = pre * mk_wall(q) / rsq;
+  return energy ? pre * mk_wall_potential(q) : 0.0;
+}
+
+/* ======================================================================
+   Time-step limits (Eqs. 3.21-3.23 and the explicit IVF)
+   ====================================================================== */
+
+inline double dt_cfl(double h, double cmax, double umax) { return 0.25 * h / (cmax + umax); }    // Eq. 3.21
+inline double dt_force(double h, double amax) { return 0.25 * std::sqrt(h / amax); }             // Eq. 3.22
+inline double dt_viscous(double h, double nu) { return 0.125 * h * h / nu; }                     // Eq. 3.23
+// MODEL.md's rough 2D estimate of the AV's kinematic viscosity, nu ~ alpha c h / 8
+inline double nu_estimate(double alpha, double c, double h) { return alpha * c * h / 8.0; }
+// the IVF number g dt / m (2 eta* dt / m in 2D) and the limit that keeps it <= 0.1
+inline double ivf_number(double g, double dt, double m) { return g * dt / m; }
+inline double dt_ivf(double m, double g) { return 0.1 * m / g; }
+
+/* ======================================================================
+   Particle spacing of a type, L0 = (m / rho0)^(1/d)  (Table 3.1: m0 = rho0 L0^2 x 1 m in 2D)
+   ====================================================================== */
+
+inline double spacing_from_mass(double m, double rho0, int dim)
+{
+  return dim == 3 ? std::cbrt(m / rho0) : std::sqrt(m / rho0);
+}
+
+}    // namespace CapsphModel
+
+#endif

@@ -1,0 +1,98 @@
+/* capsph: compute sph/pressure, see compute_sph_pressure.h and docs/compute_sph_pressure.md
+
+   compute ID group sph/pressure
+
+   Per atom: P = B [(rho_s/rho0)^7 - 1], B = c^2 rho0 / 7, rho_s = max(rho, rho0) when the fluid
+   style's floor is on (Eqs. 3.16, 6.1: capsph_model.h tait_pressure), with rho0, c and the
+   floor mode of the fluid style (sph/tait or sph/capillary, typed lookup); 0 for types
+   without an EOS (the wall-force skins) and atoms outside the group.
+   Scalar: B of the group's liquid types (the smallest-numbered one with an EOS that is not
+   solid).  B is a constant of the style, so the scalar is current from the moment the
+   compute is defined: decks write it to meta.json before the first run. */
+
+#include "compute_sph_pressure.h"
+
+#include "capsph_coupling.h"
+#include "capsph_model.h"
+
+#include "atom.h"
+#include "error.h"
+#include "memory.h"
+#include "update.h"
+
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+static const char cmd[] = "compute sph/pressure";
+
+ComputeCapsphPressure::ComputeCapsphPressure(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), nmax(0), pressure(nullptr), fluid(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "Illegal {} command: expected compute ID group sph/pressure", cmd);
+  peratom_flag = 1;
+  size_peratom_cols = 0;
+  scalar_flag = 1;
+  extscalar = 0;
+  fluid = CapsphCoupling::find_fluid(lmp);
+  double B;
+  if (tait_B(B)) {
+    scalar = B;
+    invoked_scalar = update->ntimestep;
+  }
+}
+
+ComputeCapsphPressure::~ComputeCapsphPressure() { memory->destroy(pressure); }
+
+void ComputeCapsphPressure::init()
+{
+  fluid = CapsphCoupling::find_fluid(lmp);
+  if (!fluid) error->all(FLERR, "{} needs the fluid pair style sph/tait or sph/capillary", cmd);
+}
+
+// B of the group's first liquid type with an EOS (collective)
+bool ComputeCapsphPressure::tait_B(double &B)
+{
+  if (!fluid) return false;
+  int mine = atom->ntypes + 1, first;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    if ((atom->mask[i] & groupbit) && t < mine && fluid->fluid_has_eos(t) && !fluid->fluid_solid(t)) mine = t;
+  }
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first > atom->ntypes) return false;
+  B = CapsphModel::tait_B(fluid->fluid_soundspeed(first), fluid->fluid_rho0(first));
+  return true;
+}
+
+double ComputeCapsphPressure::compute_scalar()
+{
+  invoked_scalar = update->ntimestep;
+  if (!tait_B(scalar))
+    error->all(FLERR, "{}: the group {} has no liquid type with an EOS in {}", cmd, id,
+               fluid ? fluid->fluid_style() : "a fluid pair style");
+  return scalar;
+}
+
+void ComputeCapsphPressure::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(pressure);
+    memory->create(pressure, nmax, "sph/pressure:pressure");
+    vector_atom = pressure;
+  }
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  const int floor = fluid->fluid_floor();
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = type[i];
+    pressure[i] = 0.0;
+    if (!(atom->mask[i] & groupbit) || !fluid->fluid_has_eos(t)) continue;
+    const double rho0 = fluid->fluid_rho0(t);
+    pressure[i] = CapsphModel::tait_pressure(rho[i], rho0, CapsphModel::tait_B(fluid->fluid_soundspeed(t), rho0), floor);
+  }
+}
+
+double ComputeCapsphPressure::memory_usage() { return (double) nmax * sizeof(double); }
