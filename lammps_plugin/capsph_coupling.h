@@ -62,6 +62,9 @@ class CapsphIntegrator {
   virtual double integrator_psi() const = 0;
   virtual int integrator_group() const = 0;
   virtual int integrator_solid_group() const = 0;    // -1 if none
+  // collective: the atoms have been integrated before (an earlier run, or the run that
+  // wrote the restart file): an overlap found now formed in the dynamics (pairing)
+  virtual bool integrator_has_run() = 0;
 };
 
 namespace CapsphCoupling {

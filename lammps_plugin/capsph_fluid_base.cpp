@@ -347,11 +347,18 @@ void CapsphFluidBase::check_overlaps()
   tagint ids[2];
   double r, lim;
   if (!fluid_closest(ids, r, lim)) return;
-  const std::string msg = fmt::format("{}: particles {} and {} overlap: {:.4g} apart, closer than "
-                                      "overlap {} x L0 = {:.4g} (two particles on one site; check the "
-                                      "lattices and regions of create_atoms)", cmd_ps, ids[0], ids[1],
-                                      r, overlap_frac, lim);
-  if (!overlap_warn) error->all(FLERR, msg + "; 'overlap warn' makes this a warning");
+  // particles that have never been integrated were placed so: a set-up mistake (an error
+  // unless 'overlap warn'); after a run it is a pair the dynamics collapsed (a warning)
+  CapsphIntegrator *ig = CapsphCoupling::find_integrator(lmp);
+  const bool ran = ig && ig->integrator_has_run();
+  std::string msg = fmt::format("{}: particles {} and {} overlap: {:.4g} apart, closer than overlap {} "
+                                "x L0 = {:.4g}", cmd_ps, ids[0], ids[1], r, overlap_frac, lim);
+  if (ran) {
+    msg += " (a pair collapsed during an earlier run: MODEL.md, pairing)";
+  } else {
+    msg += " (two particles on one site; check the lattices and regions of create_atoms)";
+    if (!overlap_warn) error->all(FLERR, msg + "; 'overlap warn' makes this a warning");
+  }
   if (comm->me == 0) error->warning(FLERR, msg);
 }
 

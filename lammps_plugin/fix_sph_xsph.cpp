@@ -310,6 +310,14 @@ void FixCapsphXSPH::post_run()
   for (int i = 0; i < atom->nlocal; i++) save_last_force(saved[i], i);
 }
 
+bool FixCapsphXSPH::integrator_has_run()
+{
+  int mine = 0, all;
+  for (int i = 0; i < atom->nlocal && !mine; i++) mine = saved[i][NSAVE - 1] != 0.0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, world);
+  return all;
+}
+
 void FixCapsphXSPH::reset_dt()
 {
   dtv = update->dt;

@@ -39,6 +39,7 @@ class FixCapsphXSPH : public Fix, public CapsphIntegrator {
   double integrator_psi() const override { return psi; }
   int integrator_group() const override { return igroup; }
   int integrator_solid_group() const override { return solid_group; }
+  bool integrator_has_run() override;
 
  protected:
   double psi;             // XSPH coefficient, 0 <= psi <= 1

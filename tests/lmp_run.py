@@ -50,6 +50,8 @@ def thermo_table(output):
     cols = lines[start].split()
     data = {c: [] for c in cols}
     for line in lines[start + 1:]:
+        if line.startswith("WARNING"):      # LAMMPS prints warnings inside the table
+            continue
         parts = line.split()
         if len(parts) != len(cols):
             break

@@ -71,7 +71,11 @@ def test_capillary_force_is_attractive_before_rupture_and_vanishes_after(bridges
     """The summed reaction on the top substrate (forces.txt) pulls it down while the bridge
     holds (measured -0.87 N/m: 2 gamma = 0.56 N/m from the contact lines plus the Laplace
     suction) and after rupture only the weight of the drop hanging on it remains (0.007
-    N/m): |mean| below 5% of the value before."""
+    N/m), with the drop's recoil oscillating about it by +-0.3 N/m: |mean| below 10% of the
+    value before.  The mean over the short window after rupture depends on the phase of that
+    oscillation, which round-off decides: three runs differing only in summation order and in
+    the first step after the equilibration (hybrid/overlay of the single styles, sph/capillary,
+    with and without fix sph/xsph's continuation) gave 0.6%, 1.9% and 6.6%."""
     a = bridges["yes"]
     f = a.results.forces
     assert f is not None
@@ -80,4 +84,4 @@ def test_capillary_force_is_attractive_before_rupture_and_vanishes_after(bridges
     before = fy[(t > 0.1 * t_r) & (t < 0.6 * t_r)].mean()
     after = fy[t > 1.25 * t_r].mean()
     assert before < -0.3
-    assert abs(after) < 0.05 * abs(before)
+    assert abs(after) < 0.10 * abs(before)
