@@ -72,4 +72,15 @@ check_cxx_compiler_flag(-fopenmp-simd CAPSPH_HAVE_OMP_SIMD)
 if(CAPSPH_HAVE_OMP_SIMD)
   target_compile_options(capsph PRIVATE -fopenmp-simd)
 endif()
+# no errno from sqrt (a branch that stops vectorisation); nothing in the plugin reads errno
+target_compile_options(capsph PRIVATE -fno-math-errno)
+# the instruction set of this machine (AVX2/AVX-512 gathers for the pair chunks); off for a
+# plugin to be copied to other machines: -DCAPSPH_NATIVE=OFF
+option(CAPSPH_NATIVE "compile the plugin for this machine's CPU (-march=native)" ON)
+if(CAPSPH_NATIVE)
+  check_cxx_compiler_flag(-march=native CAPSPH_HAVE_MARCH_NATIVE)
+  if(CAPSPH_HAVE_MARCH_NATIVE)
+    target_compile_options(capsph PRIVATE -march=native)
+  endif()
+endif()
 set_target_properties(capsph PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-rdynamic")

@@ -277,8 +277,11 @@ void CapsphFluidBase::build_pair_table()
   sorted_inum = -1;
 }
 
-/* the neighbour list re-ordered by j type, once per rebuild: per i, runs of one jtype, so
-   that the loop reads one coefficient set per run (pairs with no term are dropped) */
+/* the neighbour list re-ordered once per rebuild: per i, runs of one jtype, so that the loop
+   reads one coefficient set per run (pairs with no term are dropped); each run split into
+   its near pairs (closer than the SPH support + the skin at the build: the SPH terms may
+   reach them before the next build) and its far pairs (beyond it: until the next build, which
+   LAMMPS makes before any atom moves more than skin/2, only the IPF reaches them) */
 void CapsphFluidBase::sort_list()
 {
   const int inum = list->inum;
@@ -286,6 +289,7 @@ void CapsphFluidBase::sort_list()
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   const int *type = atom->type;
+  double **x = atom->x;
   const int n1 = atom->ntypes + 1;
   bigint total = 0;
   for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]];
@@ -293,40 +297,49 @@ void CapsphFluidBase::sort_list()
   jsorted.resize(total);
   segstart.resize(inum + 1);
   seg.clear();
-  std::vector<int> count(n1), start(n1);
+  // the margin: the skin at a build; twice that between builds (an atom may have moved skin/2
+  // since the build and may move skin/2 the other way before the next one)
+  const double margin = neighbor->ago == 0 ? neighbor->skin : 2.0 * neighbor->skin;
+  std::vector<double> nearsq(n1 * n1);
+  for (int t = 0; t < n1 * n1; t++) {
+    const double r = pc[t].cut_sph_sq > 0.0 ? sqrt(pc[t].cut_sph_sq) + margin : 0.0;
+    nearsq[t] = r * r;
+  }
+  std::vector<int> count(n1);
   int off = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
+    const int itype = type[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const CapsphPairCoeff *row = &pc[type[i] * n1];
+    const CapsphPairCoeff *row = &pc[itype * n1];
     std::fill(count.begin(), count.end(), 0);
     for (int jj = 0; jj < jnum; jj++) count[type[jlist[jj] & NEIGHMASK]]++;
-    segstart[ii] = (int) seg.size() / 3;
+    segstart[ii] = (int) seg.size() / 4;
     for (int t = 1; t < n1; t++) {
-      start[t] = off;
-      if (count[t] && row[t].any) {
-        seg.push_back(t);
-        seg.push_back(off);
-        seg.push_back(off + count[t]);
-        off += count[t];
-      } else {
-        count[t] = 0;
+      if (!count[t] || !row[t].any) continue;
+      const double nsq = nearsq[itype * n1 + t];
+      const bool keep_far = row[t].alpha_ipf != 0.0 || row[t].solid_terms;
+      const int begin = off;
+      for (int pass = 0; pass < 2; pass++) {
+        if (pass == 1) seg.insert(seg.end(), {t, begin, off});
+        for (int jj = 0; jj < jnum; jj++) {
+          const int j = jlist[jj] & NEIGHMASK;
+          if (type[j] != t) continue;
+          const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+          const bool near = dx * dx + dy * dy + dz * dz < nsq;
+          if ((pass == 0 && near) || (pass == 1 && !near && keep_far)) jsorted[off++] = j;
+        }
       }
-    }
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int t = type[j];
-      if (count[t]) jsorted[start[t]++] = j;
+      seg.push_back(off);
     }
   }
-  segstart[inum] = (int) seg.size() / 3;
+  segstart[inum] = (int) seg.size() / 4;
   sorted_inum = inum;
 
   /* the 2D instance of the loop drops z: valid only if every atom (local and ghost) has
      the same z (a 2D deck may place atoms off z = 0, e.g. a lattice basis of 0.5 in z) */
   flat = domain->dimension == 2;
-  double **x = atom->x;
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 1; i < nall && flat; i++) flat = x[i][2] == x[0][2];
   int all;
@@ -378,24 +391,28 @@ bool CapsphFluidBase::fluid_closest(tagint ids[2], double &r, double &limit)
   const tagint *tag = atom->tag;
   struct { double s; int rank; } mine = {HUGE_VAL, comm->me}, all;    // r / (overlap L0)
   double info[4] = {0.0, 0.0, 0.0, 0.0};
+  const int n1 = atom->ntypes + 1;
+  std::vector<double> lim(n1 * n1);    // overlap x L0 of each type pair
+  for (int ti = 1; ti < n1; ti++)
+    for (int tj = 1; tj < n1; tj++) lim[ti * n1 + tj] = overlap_frac * pair_spacing(fluid_spacing(ti), fluid_spacing(tj));
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int ti = type[i], tj = type[j];
-      if (cutsq[ti][tj] <= 0.0) continue;
-      const double L0 = pair_spacing(fluid_spacing(ti), fluid_spacing(tj));
-      if (!(L0 > 0.0)) continue;
+      const double l = lim[ti * n1 + tj];
+      if (cutsq[ti][tj] <= 0.0 || !(l > 0.0)) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double d = sqrt(dx * dx + dy * dy + dz * dz);
-      const double s = d / (overlap_frac * L0);
-      if (s < 1.0 && s < mine.s) {
+      const double dsq = dx * dx + dy * dy + dz * dz;
+      if (!(dsq < l * l)) continue;
+      const double s = sqrt(dsq) / l;
+      if (s < mine.s) {
         mine.s = s;
         info[0] = (double) MIN(tag[i], tag[j]);
         info[1] = (double) MAX(tag[i], tag[j]);
-        info[2] = d;
-        info[3] = overlap_frac * L0;
+        info[2] = sqrt(dsq);
+        info[3] = l;
       }
     }
   }

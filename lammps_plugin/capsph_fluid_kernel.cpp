@@ -48,6 +48,17 @@ struct PairOut {
   double evdwl;               // IPF + wall energy (ENERGY only)
 };
 
+// the IPF alone (IPF = 1 attraction, 2 with the core): fpair = -(dU/dr)/r, Eqs. 3.24-3.26
+template <int IPF> inline double ipf_fpair(const Consts &k, double alpha, double rsq, double &e)
+{
+  const double r = std::sqrt(rsq);
+  double fpair = 0.0;
+  e = 0.0;
+  if (IPF == 2) e = ipf_energy_force(r, alpha, k.C, k.D, k.h1, k.h2, fpair);
+  else if (IPF == 1) fpair = ipf_attraction_fpair(r * k.ih2, rsq * k.ih2sq, alpha * k.D, k.ih2sq, e, true);
+  return fpair;
+}
+
 /* every term of one pair, from capsph_model.h; all cutoffs are multipliers or vanish
    by themselves at the cutoff (compact splines), so the body has no branch */
 template <class K, int IPF, bool DELTA, bool SOLID, bool ENERGY>
@@ -63,8 +74,14 @@ inline void fluid_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom &a
   const double W = in * k.norm * wf;
   const double fw = in * k.gnorm * wg;
   const double vdotr = dvx * dx + dvy * dy + dvz * dz;
-  const double inv_rhobar = 2.0 / (a.rho + rhoj);
-  const double inv_den = 1.0 / (rsq + k.eps_h2);
+  // the pair's reciprocals from one division: 1/(r^2 + 0.01 h^2) (Eq. 3.19), 1/rhobar
+  // (Eqs. 3.18, 3.20) and, for the IPF, 1/max(q2, 1) (Eq. 3.26)
+  const double q2 = r * k.ih2;
+  const double den = rsq + k.eps_h2, rsum = a.rho + rhoj, qc = IPF == 1 && q2 > 1.0 ? q2 : 1.0;
+  const double rec = 1.0 / (den * rsum * qc);
+  const double inv_den = rec * rsum * qc;
+  const double inv_rhobar = 2.0 * rec * den * qc;
+  const double inv_qc = rec * den * rsum;
   // the pressure terms the pair sees (liquid, mirrored into a solid, floored at a wall)
   const double pi_ = std::max(c.wii * a.pf + c.wij * pfj, c.pmin);
   const double pj_ = std::max(c.wji * a.pf + c.wjj * pfj, c.pmin);
@@ -86,9 +103,8 @@ inline void fluid_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom &a
     fpair += fi;
     if (ENERGY) o.evdwl = e;
   } else if (IPF == 1) {
-    const double q2 = r * k.ih2;
     double e = 0.0;
-    fpair += ipf_attraction_fpair(q2, rsq * k.ih2sq, c.alpha_ipf * k.D, k.ih2sq, e, ENERGY);
+    fpair += ipf_attraction_fpair(q2, rsq * k.ih2sq, inv_qc, c.alpha_ipf * k.D, k.ih2sq, e, ENERGY);
     if (ENERGY) o.evdwl = e;
   }
   o.fvx = o.fvy = o.fvz = 0.0;
@@ -131,7 +147,9 @@ void CapsphFluidBase::compute(int eflag, int vflag)
     for (int i = 0; i < n; i++) xsph[i][0] = xsph[i][1] = xsph[i][2] = 0.0;
   }
 
-  const int tally = eflag_either || vflag_either;
+  // the fast path tallies the global energy itself (the global virial comes from fdotr);
+  // per-atom energy or virial, or a pair virial (newton off), take the scalar tally path
+  const int tally = eflag_atom || vflag_either;
   switch (kernel) {
     case GAUSSIAN: eval_kernel<Gaussian>(tally); break;
     case WENDLAND2: eval_kernel<Wendland2>(tally); break;
@@ -200,8 +218,10 @@ static Consts loop_consts(int kernel, double h, int dim, double C, double D, dou
 }
 
 /* ----------------------------------------------------------------------
-   fast path: per run of one j type, chunks of pairs computed with omp simd into
-   buffers (the i sums reduced in registers), then the j parts added
+   fast path: per run of one j type, its near pairs (SPH + IPF) and its far pairs (IPF
+   alone) in chunks computed with omp simd into buffers (the i sums reduced in
+   registers), then the j parts added; runs with the IVF or the wall force (few pairs)
+   take every term in a plain loop
 ------------------------------------------------------------------------- */
 
 template <class K, int DIM, int IPF, bool DELTA, bool SOLID>
@@ -223,7 +243,9 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
   const int n1 = atom->ntypes + 1;
   const Consts k = loop_consts(kernel, h, domain->dimension, ipf_C, ipf_D, ipf_h1f, ipf_h2f);
 
-  constexpr int CH = 64;
+  const double eghost = newton_pair ? 1.0 : 0.5;    // a ghost pair's share of the energy
+  double evsum = 0.0;
+  constexpr int CH = 128;
   alignas(64) double bfx[CH], bfy[CH], bfz[CH], bdr[CH], bsx[CH], bsy[CH], bsz[CH];
 
   for (int ii = ii_begin; ii < ii_end; ii++) {
@@ -239,14 +261,17 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
     a.rho = rho[i];
     a.pf = pf[i];
     a.V = atom->mass[itype] / a.rho;
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, sxi = 0.0, syi = 0.0, szi = 0.0;
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, sxi = 0.0, syi = 0.0, szi = 0.0, evi = 0.0;
 
     for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
-      const CapsphPairCoeff c = pc[itype * n1 + seg[3 * s]];
+      const int *sg = &seg[4 * s];    // jtype, begin, mid (first far pair), end
+      const CapsphPairCoeff c = pc[itype * n1 + sg[0]];
       const bool solid_run = SOLID && c.solid_terms;
-      for (int b = seg[3 * s + 1]; b < seg[3 * s + 2]; b += CH) {
-        const int m = std::min(CH, seg[3 * s + 2] - b);
+      for (int b = sg[1]; b < sg[3]; b += CH) {
+        const int m = std::min(CH, sg[3] - b);
         const int *const __restrict js = js_all + b;
+        // this chunk's near pairs [0, mnear), far pairs [mnear, m)
+        const int mnear = solid_run ? m : std::max(0, std::min(m, sg[2] - b));
         if (solid_run) {
           for (int q = 0; q < m; q++) {    // runs with the IVF or the wall force: few pairs
             const int j = js[q];
@@ -255,8 +280,13 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
             const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
             const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
             PairOut o;
-            fluid_pair<K, IPF, DELTA, true, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
+            if (eflag_global)
+              fluid_pair<K, IPF, DELTA, true, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
                                                      dvx, dvy, dvz, rho[j], pf[j], o);
+            else
+              fluid_pair<K, IPF, DELTA, true, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
+                                                      dvx, dvy, dvz, rho[j], pf[j], o);
+            evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
             bfx[q] = dx * o.fpair + o.fvx;
             bfy[q] = dy * o.fpair + o.fvy;
             bfz[q] = dz * o.fpair + o.fvz;
@@ -273,16 +303,17 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
             szi -= c.mj * o.wx * dvz;
           }
         } else {
-#pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi)
-          for (int q = 0; q < m; q++) {
+#pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi, evi)
+          for (int q = 0; q < mnear; q++) {
             const int j = js[q];
             const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
             const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
             const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
             const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
             PairOut o;
-            fluid_pair<K, IPF, DELTA, false, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
-                                                      dvx, dvy, dvz, rho[j], pf[j], o);
+            fluid_pair<K, IPF, DELTA, false, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
+                                                    dvx, dvy, dvz, rho[j], pf[j], o);
+            evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
             bfx[q] = dx * o.fpair;
             bfy[q] = dy * o.fpair;
             bfz[q] = dz * o.fpair;
@@ -298,19 +329,73 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
             syi -= c.mj * o.wx * dvy;
             szi -= c.mj * o.wx * dvz;
           }
+          if (IPF != 0) {
+            // far pairs: beyond the SPH support until the next build, the IPF alone
+#pragma omp simd reduction(+ : fxi, fyi, fzi, evi)
+            for (int q = mnear; q < m; q++) {
+              const int j = js[q];
+              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+              const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+              const double rsq = dx * dx + dy * dy + dz * dz;
+              double e;
+              const double fpair = ipf_fpair<IPF>(k, c.alpha_ipf, rsq, e);
+              evi += (j < nlocal ? 1.0 : eghost) * e;
+              bfx[q] = dx * fpair;
+              bfy[q] = dy * fpair;
+              bfz[q] = dz * fpair;
+              fxi += bfx[q];
+              fyi += bfy[q];
+              fzi += bfz[q];
+            }
+          }
         }
-        // the j parts (Newton's third law); the j of one i are distinct
-        for (int q = 0; q < m; q++) {
-          const int j = js[q];
-          if (!newton_pair && j >= nlocal) continue;
-          ff[3 * j] -= bfx[q];
-          ff[3 * j + 1] -= bfy[q];
-          if (DIM == 3) ff[3 * j + 2] -= bfz[q];
-          drho[j] += bdr[q];
+        // the j parts (Newton's third law); the j of one i are distinct, so the scatter
+        // has no conflict within a chunk (omp simd: gather, add, scatter)
+        if (newton_pair) {
           if (do_xsph) {
-            xs[3 * j] += bsx[q];
-            xs[3 * j + 1] += bsy[q];
-            if (DIM == 3) xs[3 * j + 2] += bsz[q];
+#pragma omp simd
+            for (int q = 0; q < mnear; q++) {
+              const int j = js[q];
+              ff[3 * j] -= bfx[q];
+              ff[3 * j + 1] -= bfy[q];
+              if (DIM == 3) ff[3 * j + 2] -= bfz[q];
+              drho[j] += bdr[q];
+              xs[3 * j] += bsx[q];
+              xs[3 * j + 1] += bsy[q];
+              if (DIM == 3) xs[3 * j + 2] += bsz[q];
+            }
+          } else {
+#pragma omp simd
+            for (int q = 0; q < mnear; q++) {
+              const int j = js[q];
+              ff[3 * j] -= bfx[q];
+              ff[3 * j + 1] -= bfy[q];
+              if (DIM == 3) ff[3 * j + 2] -= bfz[q];
+              drho[j] += bdr[q];
+            }
+          }
+#pragma omp simd
+          for (int q = mnear; q < m; q++) {
+            const int j = js[q];
+            ff[3 * j] -= bfx[q];
+            ff[3 * j + 1] -= bfy[q];
+            if (DIM == 3) ff[3 * j + 2] -= bfz[q];
+          }
+        } else {
+          for (int q = 0; q < m; q++) {
+            const int j = js[q];
+            if (j >= nlocal) continue;
+            ff[3 * j] -= bfx[q];
+            ff[3 * j + 1] -= bfy[q];
+            if (DIM == 3) ff[3 * j + 2] -= bfz[q];
+            if (q < mnear) {
+              drho[j] += bdr[q];
+              if (do_xsph) {
+                xs[3 * j] += bsx[q];
+                xs[3 * j + 1] += bsy[q];
+                if (DIM == 3) xs[3 * j + 2] += bsz[q];
+              }
+            }
           }
         }
       }
@@ -324,7 +409,9 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
       xs[3 * i + 1] += syi;
       if (DIM == 3) xs[3 * i + 2] += szi;
     }
+    evsum += evi;
   }
+  if (eflag_global) eng_vdwl += evsum;
 }
 
 /* ----------------------------------------------------------------------
@@ -349,8 +436,8 @@ template <class K, int IPF> void CapsphFluidBase::eval_tally()
     const IAtom a = {x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], rho[i], pfac[i],
                      atom->mass[itype] / rho[i]};
     for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
-      const CapsphPairCoeff &c = pc[itype * n1 + seg[3 * s]];
-      for (int q = seg[3 * s + 1]; q < seg[3 * s + 2]; q++) {
+      const CapsphPairCoeff &c = pc[itype * n1 + seg[4 * s]];
+      for (int q = seg[4 * s + 1]; q < seg[4 * s + 3]; q++) {
         const int j = jsorted[q];
         const double dx = a.x - x[j][0], dy = a.y - x[j][1], dz = a.z - x[j][2];
         const double dvx = a.vx - v[j][0], dvy = a.vy - v[j][1], dvz = a.vz - v[j][2];

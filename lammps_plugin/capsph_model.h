@@ -25,14 +25,19 @@ enum KernelKind { GAUSSIAN = 0, WENDLAND2 = 1, CUBIC = 2 };
 /* The M4 cubic spline, s(q) = 1 - 1.5 q^2 + 0.75 q^3 (q <= 1), 0.25 (2 - q)^3 (1 < q <= 2),
    0 beyond, and g = s'(q)/q (no division on the near branch).  It is both the cubic SPH
    kernel (Monaghan & Lattanzio) and the dimensionless IPF spline We of Eq. 3.26. */
-inline void cubic_spline(double q, double qsq, double &s, double &g)
+// inv_qc = 1 / max(q, 1), given by a caller that has it from a shared reciprocal
+inline void cubic_spline(double q, double qsq, double inv_qc, double &s, double &g)
 {
   // written with selects only (no branch, no division by 0), so that loops vectorise
   const double a = q < 2.0 ? 2.0 - q : 0.0;
-  const double inv_q = 1.0 / (q > 1.0 ? q : 1.0);
   const bool near = q <= 1.0;
   s = near ? 1.0 - 1.5 * qsq + 0.75 * qsq * q : 0.25 * a * a * a;
-  g = near ? -3.0 + 2.25 * q : -0.75 * a * a * inv_q;
+  g = near ? -3.0 + 2.25 * q : -0.75 * a * a * inv_qc;
+}
+
+inline void cubic_spline(double q, double qsq, double &s, double &g)
+{
+  cubic_spline(q, qsq, 1.0 / (q > 1.0 ? q : 1.0), s, g);
 }
 
 /* Gaussian, Eq. 3.7 corrected (MODEL.md): W = exp(-q^2) / (pi h^2) in 2D, / (pi^1.5 h^3) in 3D;
@@ -193,14 +198,21 @@ inline double ipf_energy_force(double r, double a, double C, double D, double h1
 }
 
 /* Eq. 3.24-3.25 with C = 0 (the attraction alone): fpair = a D g(q) / h2^2, q = r/h2,
-   from q and q^2; the energy -a D We(q) only when asked.  aD = a D, inv_h2sq = 1/h2^2. */
+   from q and q^2 (and 1/max(q, 1)); the energy -a D We(q) only when asked.  aD = a D,
+   inv_h2sq = 1/h2^2. */
+inline double ipf_attraction_fpair(double q, double qsq, double inv_qc, double aD, double inv_h2sq,
+                                   double &evdwl, bool energy)
+{
+  double we, g;
+  cubic_spline(q, qsq, inv_qc, we, g);
+  if (energy) evdwl = -aD * we;
+  return aD * g * inv_h2sq;
+}
+
 inline double ipf_attraction_fpair(double q, double qsq, double aD, double inv_h2sq, double &evdwl,
                                    bool energy)
 {
-  double we, g;
-  cubic_spline(q, qsq, we, g);
-  if (energy) evdwl = -aD * we;
-  return aD * g * inv_h2sq;
+  return ipf_attraction_fpair(q, qsq, 1.0 / (q > 1.0 ? q : 1.0), aD, inv_h2sq, evdwl, energy);
 }
 
 /* ======================================================================
