@@ -29,7 +29,7 @@ CapsphFluidBase::CapsphFluidBase(LAMMPS *lmp, const char *style) :
     table(lmp, this), kernel(WENDLAND2), h(0.0), support(2.0), floor_mode(FLOOR_NO),
     boundary(BOUNDARY_MIRROR), wall_floor(1), delta(0.0), overlap_frac(0.1), overlap_warn(0),
     L0_user(0.0), warned(0), ipf_C(0.0), ipf_D(0.0), ipf_h1f(0.5), ipf_h2f(1.5), xsph_flag(0),
-    xsph(nullptr), pfac(nullptr), nmax(0), pc_dirty(1), sorted_inum(-1), flat(0)
+    xsph(nullptr), pfac(nullptr), nmax(0), pc_dirty(1), sorted_inum(-1), flat(0), offplane(0)
 {
   restartinfo = 1;
   writedata = 1;
@@ -272,16 +272,22 @@ void CapsphFluidBase::build_pair_table()
       pair_terms(i, j, q);
       q.any = q.cut_sph_sq > 0.0 || q.alpha_ipf != 0.0 || q.cut_ivf_sq > 0.0 || q.wall_pre != 0.0;
       q.solid_terms = q.cut_ivf_sq > 0.0 || q.wall_pre != 0.0;
+      q.cut_contact = MAX(sqrt(q.cut_ivf_sq), q.wall_pre != 0.0 ? 2.0 / q.inv_hw : 0.0);
     }
   pc_dirty = 0;
   sorted_inum = -1;
 }
 
 /* the neighbour list re-ordered once per rebuild: per i, runs of one jtype, so that the loop
-   reads one coefficient set per run (pairs with no term are dropped); each run split into
-   its near pairs (closer than the SPH support + the skin at the build: the SPH terms may
-   reach them before the next build) and its far pairs (beyond it: until the next build, which
-   LAMMPS makes before any atom moves more than skin/2, only the IPF reaches them) */
+   reads one coefficient set per run (pairs with no term are dropped).  Each run is split by
+   the distance at the build into its contact pairs (within the IVF's or the wall force's
+   reach + a margin: every term), its near pairs (within the SPH support + the margin: SPH
+   and IPF) and its far pairs (the IPF alone).  The margin is the skin at a build: LAMMPS
+   builds again before any atom moves skin/2, so no pair crosses into a closer class before
+   the next build; between builds (a re-sort after a coefficient change) twice the skin.
+   In 2D the vector loops drop z when every atom of a type has the same z; the pairs of two
+   types at different z (a 2D deck may put a lattice at z = L0/2) go with the contact pairs,
+   which keep z. */
 void CapsphFluidBase::sort_list()
 {
   const int inum = list->inum;
@@ -297,15 +303,39 @@ void CapsphFluidBase::sort_list()
   jsorted.resize(total);
   segstart.resize(inum + 1);
   seg.clear();
-  // the margin: the skin at a build; twice that between builds (an atom may have moved skin/2
-  // since the build and may move skin/2 the other way before the next one)
-  const double margin = neighbor->ago == 0 ? neighbor->skin : 2.0 * neighbor->skin;
-  std::vector<double> nearsq(n1 * n1);
-  for (int t = 0; t < n1 * n1; t++) {
-    const double r = pc[t].cut_sph_sq > 0.0 ? sqrt(pc[t].cut_sph_sq) + margin : 0.0;
-    nearsq[t] = r * r;
+
+  // one z per type (2D): over all atoms of all ranks
+  const int nall = atom->nlocal + atom->nghost;
+  std::vector<double> zlo(n1, HUGE_VAL), zhi(n1, -HUGE_VAL), zlo_all(n1), zhi_all(n1);
+  for (int i = 0; i < nall; i++) {
+    zlo[type[i]] = MIN(zlo[type[i]], x[i][2]);
+    zhi[type[i]] = MAX(zhi[type[i]], x[i][2]);
   }
-  std::vector<int> count(n1);
+  MPI_Allreduce(zlo.data(), zlo_all.data(), n1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(zhi.data(), zhi_all.data(), n1, MPI_DOUBLE, MPI_MAX, world);
+  flat = domain->dimension == 2;
+  for (int t = 1; t < n1; t++) flat = flat && !(zlo_all[t] < zhi_all[t]);
+  offplane = 0;
+
+  const double margin = neighbor->ago == 0 ? neighbor->skin : 2.0 * neighbor->skin;
+  std::vector<double> nearsq(n1 * n1), contactsq(n1 * n1);
+  for (int it = 1; it < n1; it++)
+    for (int jt = 1; jt < n1; jt++) {
+      const CapsphPairCoeff &q = pc[it * n1 + jt];
+      const double rn = q.cut_sph_sq > 0.0 ? sqrt(q.cut_sph_sq) + margin : 0.0;
+      double rc = q.cut_contact > 0.0 ? q.cut_contact + margin : 0.0;
+      if (flat && zlo_all[it] != zlo_all[jt] && zlo_all[it] < HUGE_VAL && zlo_all[jt] < HUGE_VAL && q.any) {
+        rc = HUGE_VAL;    // types at different z: every pair with z, as contact pairs
+        offplane = 1;
+      }
+      nearsq[it * n1 + jt] = rn * rn;
+      contactsq[it * n1 + jt] = rc < HUGE_VAL ? rc * rc : HUGE_VAL;
+    }
+
+  // per i: count the pairs of each (jtype, class), then place them: class 0 contact, 1 near,
+  // 2 far (the IPF reaches it), 3 dropped (no term reaches it before the next build)
+  std::vector<int> count(4 * n1), start(4 * n1);
+  std::vector<int> key;
   int off = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -314,38 +344,33 @@ void CapsphFluidBase::sort_list()
     const int jnum = numneigh[i];
     const CapsphPairCoeff *row = &pc[itype * n1];
     std::fill(count.begin(), count.end(), 0);
-    for (int jj = 0; jj < jnum; jj++) count[type[jlist[jj] & NEIGHMASK]]++;
-    segstart[ii] = (int) seg.size() / 4;
+    key.resize(jnum);
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int t = type[j];
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const int p = itype * n1 + t;
+      const int c = !row[t].any ? 3 : rsq < contactsq[p] ? 0 : rsq < nearsq[p] ? 1 : (row[t].alpha_ipf != 0.0 ? 2 : 3);
+      key[jj] = 4 * t + c;
+      count[key[jj]]++;
+    }
+    segstart[ii] = (int) seg.size() / 5;
     for (int t = 1; t < n1; t++) {
-      if (!count[t] || !row[t].any) continue;
-      const double nsq = nearsq[itype * n1 + t];
-      const bool keep_far = row[t].alpha_ipf != 0.0 || row[t].solid_terms;
-      const int begin = off;
-      for (int pass = 0; pass < 2; pass++) {
-        if (pass == 1) seg.insert(seg.end(), {t, begin, off});
-        for (int jj = 0; jj < jnum; jj++) {
-          const int j = jlist[jj] & NEIGHMASK;
-          if (type[j] != t) continue;
-          const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-          const bool near = dx * dx + dy * dy + dz * dz < nsq;
-          if ((pass == 0 && near) || (pass == 1 && !near && keep_far)) jsorted[off++] = j;
-        }
+      if (!(count[4 * t] + count[4 * t + 1] + count[4 * t + 2])) continue;
+      seg.push_back(t);
+      for (int c = 0; c < 3; c++) {
+        seg.push_back(off);
+        start[4 * t + c] = off;
+        off += count[4 * t + c];
       }
       seg.push_back(off);
     }
+    for (int jj = 0; jj < jnum; jj++)
+      if ((key[jj] & 3) != 3) jsorted[start[key[jj]]++] = jlist[jj] & NEIGHMASK;
   }
-  segstart[inum] = (int) seg.size() / 4;
+  segstart[inum] = (int) seg.size() / 5;
   sorted_inum = inum;
-
-  /* the 2D instance of the loop drops z: valid only if every atom (local and ghost) has
-     the same z (a 2D deck may place atoms off z = 0, e.g. a lattice basis of 0.5 in z) */
-  flat = domain->dimension == 2;
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 1; i < nall && flat; i++) flat = x[i][2] == x[0][2];
-  int all;
-  int mine = flat ? 1 : 0;
-  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, world);
-  flat = all;
 }
 
 /* ----------------------------------------------------------------------

@@ -39,6 +39,7 @@ struct CapsphPairCoeff {
   double tangential;           // 1: the part of v_ij perpendicular to r_ij
   // wall force (Monaghan & Kajtar 2009)
   double wall_pre, inv_hw;     // mu K / beta_w, 1 / h_w (pre = 0: off)
+  double cut_contact;          // reach of the IVF and the wall force (0 if neither)
   int any;                     // the pair carries some term
   int solid_terms;             // the pair carries the IVF or the wall force
 };
@@ -108,9 +109,10 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   // the loop's flat table and the neighbour list sorted by j type (per i: runs of one jtype)
   std::vector<CapsphPairCoeff> pc;    // [itype * (ntypes+1) + jtype]
   int pc_dirty;
-  std::vector<int> jsorted, seg, segstart;    // seg: (jtype, begin, end) triples; segstart per ii
+  std::vector<int> jsorted, seg, segstart;    // seg: (jtype, begin, near, far, end); segstart per ii
   int sorted_inum;
-  int flat;                      // 2D with every atom at one z: the loop drops z
+  int flat;                      // 2D, every atom of a type at one z: the vector loops drop z
+  int offplane;                  // flat, but two types with terms at different z
 
   // settings: <kernel> <h> [fluid keywords] [style keywords]; settings_extra() parses the
   // keywords of the style (returns the number of words used, 0 if not its keyword)

@@ -162,7 +162,7 @@ void CapsphFluidBase::compute(int eflag, int vflag)
 
 template <class K> void CapsphFluidBase::eval_kernel(int tally)
 {
-  bool ipf_any = false, solid_any = false;
+  bool ipf_any = false, solid_any = offplane;    // off-plane pairs take the contact loop
   for (const auto &q : pc) {
     ipf_any = ipf_any || q.alpha_ipf != 0.0;
     solid_any = solid_any || q.solid_terms;
@@ -264,75 +264,75 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, sxi = 0.0, syi = 0.0, szi = 0.0, evi = 0.0;
 
     for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
-      const int *sg = &seg[4 * s];    // jtype, begin, mid (first far pair), end
+      const int *sg = &seg[5 * s];    // jtype, then the contact, near and far pairs' bounds
       const CapsphPairCoeff c = pc[itype * n1 + sg[0]];
-      const bool solid_run = SOLID && c.solid_terms;
-      for (int b = sg[1]; b < sg[3]; b += CH) {
-        const int m = std::min(CH, sg[3] - b);
-        const int *const __restrict js = js_all + b;
-        // this chunk's near pairs [0, mnear), far pairs [mnear, m)
-        const int mnear = solid_run ? m : std::max(0, std::min(m, sg[2] - b));
-        if (solid_run) {
-          for (int q = 0; q < m; q++) {    // runs with the IVF or the wall force: few pairs
-            const int j = js[q];
-            const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
-            const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
-            const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
-            const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
-            PairOut o;
-            if (eflag_global)
-              fluid_pair<K, IPF, DELTA, true, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
-                                                     dvx, dvy, dvz, rho[j], pf[j], o);
-            else
-              fluid_pair<K, IPF, DELTA, true, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
-                                                      dvx, dvy, dvz, rho[j], pf[j], o);
-            evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
-            bfx[q] = dx * o.fpair + o.fvx;
-            bfy[q] = dy * o.fpair + o.fvy;
-            bfz[q] = dz * o.fpair + o.fvz;
-            bdr[q] = o.drho_j;
-            bsx[q] = c.mi * o.wx * dvx;
-            bsy[q] = c.mi * o.wx * dvy;
-            bsz[q] = c.mi * o.wx * dvz;
-            fxi += bfx[q];
-            fyi += bfy[q];
-            fzi += bfz[q];
-            drhoi += o.drho_i;
-            sxi -= c.mj * o.wx * dvx;
-            syi -= c.mj * o.wx * dvy;
-            szi -= c.mj * o.wx * dvz;
-          }
-        } else {
+      for (int part = (SOLID ? 0 : 1); part < 3; part++) {
+        if (part == 2 && IPF == 0) break;
+        for (int b = sg[1 + part]; b < sg[2 + part]; b += CH) {
+          const int m = std::min(CH, sg[2 + part] - b);
+          const int *const __restrict js = js_all + b;
+          if (SOLID && part == 0) {
+            // contact pairs (within the IVF's or the wall's reach, or types at different z):
+            // every term, with z, a plain loop
+            for (int q = 0; q < m; q++) {
+              const int j = js[q];
+              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1], dz = a.z - xx[3 * j + 2];
+              const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1], dvz = a.vz - vv[3 * j + 2];
+              PairOut o;
+              if (eflag_global)
+                fluid_pair<K, IPF, DELTA, true, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
+                                                       dvx, dvy, dvz, rho[j], pf[j], o);
+              else
+                fluid_pair<K, IPF, DELTA, true, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
+                                                        dvx, dvy, dvz, rho[j], pf[j], o);
+              evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
+              bfx[q] = dx * o.fpair + o.fvx;
+              bfy[q] = dy * o.fpair + o.fvy;
+              bfz[q] = dz * o.fpair + o.fvz;
+              bdr[q] = o.drho_j;
+              bsx[q] = c.mi * o.wx * dvx;
+              bsy[q] = c.mi * o.wx * dvy;
+              bsz[q] = c.mi * o.wx * dvz;
+              fxi += bfx[q];
+              fyi += bfy[q];
+              fzi += bfz[q];
+              drhoi += o.drho_i;
+              sxi -= c.mj * o.wx * dvx;
+              syi -= c.mj * o.wx * dvy;
+              szi -= c.mj * o.wx * dvz;
+            }
+          } else if (part == 1) {
+            // near pairs (within the SPH support): SPH and IPF
 #pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi, evi)
-          for (int q = 0; q < mnear; q++) {
-            const int j = js[q];
-            const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
-            const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
-            const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
-            const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
-            PairOut o;
-            fluid_pair<K, IPF, DELTA, false, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
-                                                    dvx, dvy, dvz, rho[j], pf[j], o);
-            evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
-            bfx[q] = dx * o.fpair;
-            bfy[q] = dy * o.fpair;
-            bfz[q] = dz * o.fpair;
-            bdr[q] = o.drho_j;
-            bsx[q] = c.mi * o.wx * dvx;
-            bsy[q] = c.mi * o.wx * dvy;
-            bsz[q] = c.mi * o.wx * dvz;
-            fxi += bfx[q];
-            fyi += bfy[q];
-            fzi += bfz[q];
-            drhoi += o.drho_i;
-            sxi -= c.mj * o.wx * dvx;
-            syi -= c.mj * o.wx * dvy;
-            szi -= c.mj * o.wx * dvz;
-          }
-          if (IPF != 0) {
+            for (int q = 0; q < m; q++) {
+              const int j = js[q];
+              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+              const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+              const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
+              const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
+              PairOut o;
+              fluid_pair<K, IPF, DELTA, false, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
+                                                      dvx, dvy, dvz, rho[j], pf[j], o);
+              evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
+              bfx[q] = dx * o.fpair;
+              bfy[q] = dy * o.fpair;
+              bfz[q] = dz * o.fpair;
+              bdr[q] = o.drho_j;
+              bsx[q] = c.mi * o.wx * dvx;
+              bsy[q] = c.mi * o.wx * dvy;
+              bsz[q] = c.mi * o.wx * dvz;
+              fxi += bfx[q];
+              fyi += bfy[q];
+              fzi += bfz[q];
+              drhoi += o.drho_i;
+              sxi -= c.mj * o.wx * dvx;
+              syi -= c.mj * o.wx * dvy;
+              szi -= c.mj * o.wx * dvz;
+            }
+          } else {
             // far pairs: beyond the SPH support until the next build, the IPF alone
 #pragma omp simd reduction(+ : fxi, fyi, fzi, evi)
-            for (int q = mnear; q < m; q++) {
+            for (int q = 0; q < m; q++) {
               const int j = js[q];
               const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
               const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
@@ -348,47 +348,62 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
               fzi += bfz[q];
             }
           }
-        }
-        // the j parts (Newton's third law); the j of one i are distinct, so the scatter
-        // has no conflict within a chunk (omp simd: gather, add, scatter)
-        if (newton_pair) {
-          if (do_xsph) {
-#pragma omp simd
-            for (int q = 0; q < mnear; q++) {
+          // the j parts (Newton's third law); the j of one i are distinct, so the scatter
+          // has no conflict within a chunk (omp simd: gather, add, scatter)
+          const bool full = part < 2;
+          if (SOLID && part == 0) {
+            for (int q = 0; q < m; q++) {
               const int j = js[q];
+              if (!newton_pair && j >= nlocal) continue;
               ff[3 * j] -= bfx[q];
               ff[3 * j + 1] -= bfy[q];
-              if (DIM == 3) ff[3 * j + 2] -= bfz[q];
+              ff[3 * j + 2] -= bfz[q];
               drho[j] += bdr[q];
-              xs[3 * j] += bsx[q];
-              xs[3 * j + 1] += bsy[q];
-              if (DIM == 3) xs[3 * j + 2] += bsz[q];
+              if (do_xsph) {
+                xs[3 * j] += bsx[q];
+                xs[3 * j + 1] += bsy[q];
+                xs[3 * j + 2] += bsz[q];
+              }
+            }
+          } else if (newton_pair) {
+            if (full && do_xsph) {
+#pragma omp simd
+              for (int q = 0; q < m; q++) {
+                const int j = js[q];
+                ff[3 * j] -= bfx[q];
+                ff[3 * j + 1] -= bfy[q];
+                if (DIM == 3) ff[3 * j + 2] -= bfz[q];
+                drho[j] += bdr[q];
+                xs[3 * j] += bsx[q];
+                xs[3 * j + 1] += bsy[q];
+                if (DIM == 3) xs[3 * j + 2] += bsz[q];
+              }
+            } else if (full) {
+#pragma omp simd
+              for (int q = 0; q < m; q++) {
+                const int j = js[q];
+                ff[3 * j] -= bfx[q];
+                ff[3 * j + 1] -= bfy[q];
+                if (DIM == 3) ff[3 * j + 2] -= bfz[q];
+                drho[j] += bdr[q];
+              }
+            } else {
+#pragma omp simd
+              for (int q = 0; q < m; q++) {
+                const int j = js[q];
+                ff[3 * j] -= bfx[q];
+                ff[3 * j + 1] -= bfy[q];
+                if (DIM == 3) ff[3 * j + 2] -= bfz[q];
+              }
             }
           } else {
-#pragma omp simd
-            for (int q = 0; q < mnear; q++) {
+            for (int q = 0; q < m; q++) {
               const int j = js[q];
+              if (j >= nlocal) continue;
               ff[3 * j] -= bfx[q];
               ff[3 * j + 1] -= bfy[q];
               if (DIM == 3) ff[3 * j + 2] -= bfz[q];
-              drho[j] += bdr[q];
-            }
-          }
-#pragma omp simd
-          for (int q = mnear; q < m; q++) {
-            const int j = js[q];
-            ff[3 * j] -= bfx[q];
-            ff[3 * j + 1] -= bfy[q];
-            if (DIM == 3) ff[3 * j + 2] -= bfz[q];
-          }
-        } else {
-          for (int q = 0; q < m; q++) {
-            const int j = js[q];
-            if (j >= nlocal) continue;
-            ff[3 * j] -= bfx[q];
-            ff[3 * j + 1] -= bfy[q];
-            if (DIM == 3) ff[3 * j + 2] -= bfz[q];
-            if (q < mnear) {
+              if (!full) continue;
               drho[j] += bdr[q];
               if (do_xsph) {
                 xs[3 * j] += bsx[q];
@@ -402,12 +417,12 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
     }
     ff[3 * i] += fxi;
     ff[3 * i + 1] += fyi;
-    if (DIM == 3) ff[3 * i + 2] += fzi;
+    if (DIM == 3 || SOLID) ff[3 * i + 2] += fzi;
     drho[i] += drhoi;
     if (do_xsph) {
       xs[3 * i] += sxi;
       xs[3 * i + 1] += syi;
-      if (DIM == 3) xs[3 * i + 2] += szi;
+      if (DIM == 3 || SOLID) xs[3 * i + 2] += szi;
     }
     evsum += evi;
   }
@@ -436,8 +451,8 @@ template <class K, int IPF> void CapsphFluidBase::eval_tally()
     const IAtom a = {x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], rho[i], pfac[i],
                      atom->mass[itype] / rho[i]};
     for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
-      const CapsphPairCoeff &c = pc[itype * n1 + seg[4 * s]];
-      for (int q = seg[4 * s + 1]; q < seg[4 * s + 3]; q++) {
+      const CapsphPairCoeff &c = pc[itype * n1 + seg[5 * s]];
+      for (int q = seg[5 * s + 1]; q < seg[5 * s + 4]; q++) {
         const int j = jsorted[q];
         const double dx = a.x - x[j][0], dy = a.y - x[j][1], dz = a.z - x[j][2];
         const double dvx = a.vx - v[j][0], dvy = a.vy - v[j][1], dvz = a.vz - v[j][2];
