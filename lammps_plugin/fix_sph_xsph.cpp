@@ -135,11 +135,13 @@ void FixCapsphXSPH::check_solids()
     // [0] solid-type atoms it moves outside the solid group, [1] non-solid atoms it moves, [2] a type
     int mine[3] = {0, 0, 0}, all[3];
     for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & fx->groupbit) || (mask[i] & (groupbit | solid_groupbit))) continue;
+      if (!(mask[i] & fx->groupbit) || (mask[i] & groupbit)) continue;
       const bool s = fluid && fluid->fluid_solid(type[i]);
-      if (s) mine[0]++;
-      else mine[1]++;
-      mine[2] = MAX(mine[2], type[i]);
+      if (s && !(mask[i] & solid_groupbit)) mine[0]++;
+      if (!s) {
+        mine[1]++;
+        mine[2] = MAX(mine[2], type[i]);
+      }
     }
     MPI_Allreduce(mine, all, 2, MPI_INT, MPI_SUM, world);
     MPI_Allreduce(&mine[2], &all[2], 1, MPI_INT, MPI_MAX, world);

@@ -119,10 +119,11 @@ void PairCapsphIPF::setup()
   double rminall;
   MPI_Allreduce(&inside, &any, 1, MPI_INT, MPI_MAX, world);
   MPI_Allreduce(&rmin, &rminall, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (!any && rminall < HUGE_VAL && comm->me == 0)
-    error->warning(FLERR, "{}: no pair of particles is within the cutoff {} (the closest pair with an "
-                   "alpha is {} apart): the IPF is exactly zero; raise h2 (h2 = 1.5 h, a cutoff of "
-                   "9 L0 at h = 3 L0, is the scenes' value)", cmd, cut_global, sqrt(rminall));
+  if (!any && atom->natoms > 1 && comm->me == 0)
+    error->warning(FLERR, "{}: no pair of particles is within the cutoff {} ({}): the IPF is exactly "
+                   "zero; raise h2 (h2 = 1.5 h, a cutoff of 9 L0 at h = 3 L0, is the scenes' value)", cmd,
+                   cut_global, rminall < HUGE_VAL ? fmt::format("the closest pair with an alpha is {:.4g} "
+                   "apart", sqrt(rminall)) : std::string("no pair with an alpha is even in the neighbour list"));
 }
 
 double PairCapsphIPF::init_one(int i, int j)

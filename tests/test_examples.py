@@ -11,7 +11,7 @@ import pytest
 
 from lmp_run import ROOT, LammpsError, run_lmp
 
-EXAMPLES = ["pair_sph_tait", "pair_sph_ipf", "pair_sph_wall", "pair_sph_ivf",
+EXAMPLES = ["pair_sph_tait", "pair_sph_ipf", "pair_sph_wall", "pair_sph_ivf", "pair_sph_capillary",
             "fix_sph_xsph", "fix_sph_guard", "compute_sph_dtlimit"]
 L0, RHO0 = 2.5e-5, 1000.0
 H, M0 = 3.0 * L0, RHO0 * L0 * L0
@@ -86,8 +86,19 @@ def test_ipf_square_rounds_and_lowers_its_energy():
     assert r["rhomax"] < 1.05 * RHO0
 
 
+def test_capillary_drop_rounds_and_wets_the_plate():
+    """The whole model in one pair style: a square of liquid on a plate with alpha2 = alpha1
+    (wetting) lowers its IPF energy by > 3%, spreads (its base more than 1.5x wider), stays
+    above the plate's face (the wall force on the skin), and the guard sees nothing wrong."""
+    out, r = run_example("pair_sph_capillary")
+    assert r["pe"] < r["pe0"] - 0.03 * abs(r["pe0"])
+    assert r["base_ratio"] > 1.5
+    assert r["ymin_L0"] > 0.0
+    assert "past the stable limit" not in out
+
+
 def wall_potential(q):
-    """G(q) = int_q^2 Wt(s)/s ds (capsph_kernels.h), for the closest approach."""
+    """G(q) = int_q^2 Wt(s)/s ds (capsph_model.h), for the closest approach."""
     a = [32.0, 0.0, -56.0, 0.0, 70.0, -56.0, 17.5, -2.0]
     return a[0] * math.log(2.0 / q) + sum(a[k] * (2.0 ** k - q ** k) / k for k in range(1, 8))
 

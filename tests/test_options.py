@@ -1,0 +1,233 @@
+"""The options of issue 12 item 5 (all off by default), each against an independent numpy
+formula written from its docs page: delta-SPH (Molteni & Colagrossi 2009) in sph/tait and
+sph/capillary, the smooth normalised IVF (with its tangential variant) in sph/ivf and
+sph/capillary, and the density reset of Eq. 6.1 (floor reset)."""
+import math
+import os
+
+import numpy as np
+import pytest
+
+import config
+import reference_model as ref
+from lmp_run import read_dump_last, run_lmp, thermo_table
+
+L0, H, M = config.L0, config.H, config.M
+RHO0, C, ALPHA = 1000.0, 10.0, 0.5
+DECK = os.path.join(os.path.dirname(__file__), "decks", "styles.lmp")
+
+
+@pytest.fixture(scope="module")
+def configuration(tmp_path_factory):
+    d = tmp_path_factory.mktemp("options")
+    x, v, rho, types = config.make()
+    data = d / "config.data"
+    config.write_data(data, x, v, rho, types)
+    return d, data, (x, v, rho, types)
+
+
+def run_styles(d, data, tag, pair_style, coeffs):
+    out = d / tag
+    out.mkdir(exist_ok=True)
+    styles = out / "styles.lmp"
+    styles.write_text(f"pair_style {pair_style}\n" + "".join(f"pair_coeff {c}\n" for c in coeffs))
+    run_lmp(DECK, {"data": data, "styles": styles, "restyles": styles, "newton": "on", "out": out,
+                   "stage": "direct"})
+    return read_dump_last(out / "forces.dump")
+
+
+# ---------------------------------------------------------------- delta-SPH
+
+def delta_rate(x, rho, types, box, d):
+    """drho_i/dt += 2 d h c sum_j (rho_j - rho_i) (r_ji . grad_i W_ij) / (r^2 + 0.01 h^2) m_j/rho_j
+    over liquid-liquid pairs, Wendland C2 in 2D, written as a vectorised sum over all pairs."""
+    i, j, dv = ref.pairs(x, box)
+    r = np.linalg.norm(dv, axis=1)
+    liq = (types[i] == 1) & (types[j] == 1) & (r < 2 * H)
+    i, j, dv, r = i[liq], j[liq], dv[liq], r[liq]
+    q = r / H
+    dWdr = 7 / (4 * np.pi * H ** 2) * (-5 * q * (1 - q / 2) ** 3) / H      # dW/dr
+    # r_ji . grad_i W_ij = (x_j - x_i) . (dW/dr) r_ij / r = -r dW/dr
+    proj = -r * dWdr
+    psi = 2 * (rho[j] - rho[i]) * proj / (r ** 2 + 0.01 * H ** 2)
+    mi, mj = np.array([M[t] for t in types[i]]), np.array([M[t] for t in types[j]])
+    out = np.zeros(len(x))
+    np.add.at(out, i, d * H * C * psi * mj / rho[j])
+    np.add.at(out, j, d * H * C * (-psi) * mi / rho[i])
+    return out
+
+
+@pytest.mark.parametrize("style", ["sph/tait", "sph/capillary"])
+def test_delta_sph_adds_the_molteni_colagrossi_term_and_conserves_volume_weighted_density(configuration, style):
+    """drho(delta 0.1) - drho(delta 0) equals the numpy formula to 1e-9 of its largest value;
+    solids take no part; sum_i (m_i/rho_i) drho_i of the term vanishes to round-off."""
+    d, data, (x, v, rho, types) = configuration
+    sph = "sph " if style == "sph/capillary" else ""
+    coeffs = [f"1 1 {sph}{RHO0} {C} {ALPHA}", f"1 2 {sph}{RHO0} {C} 0.2", f"1 3 {sph}{RHO0} {C} 0.0",
+              "2 2 none", "2 3 none", "3 3 none"]
+    base = f"{style} wendland2 {H} solid 2*3"
+    tag = style.replace("/", "_")
+    d0 = run_styles(d, data, f"{tag}_d0", base, coeffs)["c_drho"]
+    d1 = run_styles(d, data, f"{tag}_d1", base + " delta 0.1", coeffs)["c_drho"]
+    box = (config.NX * L0, config.NY * L0)
+    expected = delta_rate(x, rho, types, box, 0.1)
+    assert np.abs(expected).max() > 0
+    np.testing.assert_allclose(d1 - d0, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
+    assert np.all(expected[types != 1] == 0)
+    vol = np.array([M[t] for t in types]) / rho
+    assert abs((vol * (d1 - d0)).sum()) < 1e-12 * (vol * np.abs(d1 - d0)).sum()
+
+
+# ---------------------------------------------------------------- smooth IVF
+
+def smooth_w(s):
+    s = np.asarray(s, float)
+    return np.where(s < 1, (1 - s) ** 4 * (1 + 4 * s), 0.0)
+
+
+def smooth_norm(f, dim=2):
+    """1/A = sum over the liquid rows k >= 1 of one column and all solid particles (rows m >= 0,
+    offsets n) of w(r/(f L0)) on the ideal square lattices (docs/pair_sph_capillary.md)."""
+    n = np.arange(-10, 11)
+    total = 0.0
+    for k in range(1, 12):
+        for m in range(0, 12):
+            total += smooth_w(np.sqrt(n ** 2 + (k + m) ** 2) / f).sum()
+    return 1.0 / total
+
+
+def test_smooth_ivf_normalisation_of_the_docs():
+    """For f = 2 in 2D, 1/A = w(1/2) + 2 w(1/sqrt 2) (A = 4.10); the general lattice sum agrees."""
+    A = 1.0 / (smooth_w(0.5) + 2 * smooth_w(1 / math.sqrt(2)))
+    assert A == pytest.approx(4.10, abs=0.01)
+    assert smooth_norm(2.0) == pytest.approx(A, rel=1e-12)
+
+
+def ivf_reference(x, v, types, box, coeff, f=None, tangential=False):
+    """F_i = -g A w(r/(f L0)) (v_i - v_j) [or its part perpendicular to r_ij], g = 2 eta* (2D)."""
+    i, j, d = ref.pairs(x, box)
+    r = np.linalg.norm(d, axis=1)
+    F = np.zeros((len(x), 3))
+    for (a, b), (l0, es) in coeff.items():
+        sel = (types[i] == a) & (types[j] == b) | (types[i] == b) & (types[j] == a)
+        if f is None:
+            w = (r <= l0).astype(float)
+        else:
+            w = smooth_norm(f) * smooth_w(r / (f * l0))
+        dv = v[i] - v[j]
+        if tangential:
+            dv = dv - (np.sum(dv * d, axis=1) / r ** 2)[:, None] * d
+        fv = -(2 * es * w * sel)[:, None] * dv
+        np.add.at(F, i, fv)
+        np.add.at(F, j, -fv)
+    return F
+
+
+@pytest.mark.parametrize("tangential", [False, True])
+@pytest.mark.parametrize("style", ["sph/ivf", "sph/capillary"])
+def test_smooth_ivf_matches_its_formula(configuration, style, tangential):
+    d, data, (x, v, rho, types) = configuration
+    opt = " smooth 2.0" + (" tangential yes" if tangential else "")
+    if style == "sph/ivf":
+        ps = "sph/ivf"
+        coeffs = ["1 1 none", f"1 2 {L0} etastar 0.003{opt}", f"1 3 {L0} etastar 0.006{opt}",
+                  "2 2 none", "2 3 none", "3 3 none"]
+    else:
+        ps = f"sph/capillary wendland2 {H} solid 2*3"
+        coeffs = ["1 1 none", f"1 2 ivf {L0} etastar 0.003{opt}", f"1 3 ivf {L0} etastar 0.006{opt}",
+                  "2*3 2*3 none"]
+    dump = run_styles(d, data, f"{style.replace('/', '_')}_smooth_{tangential}", ps, coeffs)
+    box = (config.NX * L0, config.NY * L0)
+    F = ivf_reference(x, v, types, box, {(1, 2): (L0, 0.003), (1, 3): (L0, 0.006)}, f=2.0,
+                      tangential=tangential)
+    scale = np.abs(F).max()
+    assert scale > 0
+    np.testing.assert_allclose(dump["fx"], F[:, 0], rtol=0, atol=1e-10 * scale)
+    np.testing.assert_allclose(dump["fy"], F[:, 1], rtol=0, atol=1e-10 * scale)
+
+
+LATTICE = """
+include inputs/include/plugin.lmp
+units si
+dimension 2
+atom_style sph
+boundary p f p
+region box block 0 {Lx} -6e-4 6e-4 -1.25e-5 1.25e-5 units box
+create_box 2 box
+lattice sq 2.5e-5 origin 0.5 0.5 0.0
+region liq block INF INF 0.0 2.5e-4 INF INF units box
+region sol block INF INF -2.5e-4 0.0 INF INF units box
+create_atoms 1 region liq
+create_atoms 2 region sol
+group liquid type 1
+group solid type 2
+mass * 6.25e-7
+set group all sph/rho 1000.0
+velocity liquid set 0.1 0.0 0.0 units box
+pair_style sph/ivf
+pair_coeff 1 1 none
+pair_coeff 2 2 none
+pair_coeff 1 2 2.5e-5 etastar 0.003 {opt}
+neigh_modify exclude type 2 2
+neighbor 2.5e-6 bin
+fix integrate liquid sph/xsph psi 0.0 solid solid
+compute fl liquid reduce sum fx
+thermo_style custom step c_fl
+thermo_modify format float %.15g
+run 0
+"""
+
+
+@pytest.mark.parametrize("opt,expected", [("", 1.0), ("smooth 2.0", 1.0), ("smooth 3.0", 1.0)])
+def test_ivf_on_the_ideal_lattice_is_one_contact_per_column(opt, expected):
+    """A liquid lattice sliding at u over a flat solid lattice, first row L0 above the last solid
+    row, columns aligned: the total IVF drag on the liquid is -2 eta* u per column, for the hard
+    step (one solid particle at exactly r = L0 per first-row particle; here r = L0 is exact) and
+    for the smooth weight of any reach (its normalisation)."""
+    ncol = 20
+    text = LATTICE.format(Lx=ncol * 2.5e-5, opt=opt)
+    fl = thermo_table(run_lmp(text))["c_fl"][0]
+    assert fl == pytest.approx(-2 * 0.003 * 0.1 * ncol * expected, rel=1e-9)
+
+
+# ---------------------------------------------------------------- floor reset
+
+FLOOR = """
+include inputs/include/plugin.lmp
+units si
+dimension 2
+atom_style sph
+atom_modify map array
+boundary p p p
+region box block 0 4e-4 0 4e-4 -1.25e-5 1.25e-5 units box
+create_box 1 box
+lattice sq 2.5e-5 origin 0.5 0.5 0.0
+create_atoms 1 box
+mass 1 6.25e-7
+set group all sph/rho 1000.0
+variable r atom 1000.0-20.0*(x<2e-4)
+set group all sph/rho v_r
+pair_style sph/tait wendland2 7.5e-5 floor {floor}
+pair_coeff 1 1 1000.0 10.0 0.1
+neighbor 2.5e-6 bin
+fix integrate all sph/xsph psi 0.0
+fix 2d all enforce2d
+compute rho all property/atom rho
+compute rmin all reduce min c_rho
+thermo_style custom step c_rmin
+thermo_modify format float %.15g
+timestep 1e-7
+thermo 1
+run {steps}
+"""
+
+
+def test_floor_reset_resets_the_density_itself_and_floor_yes_only_the_eos():
+    """Half the box starts 2% below rho0.  With 'floor reset' (Eq. 6.1 as printed) fix sph/xsph
+    learns the mode from the fluid style and no density is below rho0 at any step (it is reset
+    where it is updated); with 'floor yes' (the EOS input floored) the deficit stays, rho_min
+    evolving only by the continuity equation from 980."""
+    reset = thermo_table(run_lmp(FLOOR.format(floor="reset", steps=20)))["c_rmin"]
+    assert min(reset) >= 1000.0
+    yes = thermo_table(run_lmp(FLOOR.format(floor="yes", steps=20)))["c_rmin"]
+    assert yes[0] == pytest.approx(980.0) and max(yes) < 990.0
