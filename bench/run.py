@@ -1,12 +1,18 @@
 """capsph benchmark: time per particle-step of LAMMPS's own SPH (sph/taitwater + fix sph)
-against our sph/tait and the full capillary liquid model, on the same particles, the
-same reach and the same steps, serial and with mpirun -np 2; medians of repeats.
+against our styles on the same particles, the same reach and the same steps, serial and
+with mpirun -np 2; medians of repeats taken round-robin (every case once per round), so
+that the machine's drift hits all cases alike.
 
-    .venv/bin/python bench/run.py                 # the full table (a few minutes)
+Two scenes:
+  box  (bench/box.lmp)       a periodic 2D box of liquid: no surface, no walls;
+  mix  (bench/tube_mix.lmp)  the tube's mix at L0 = 2.5e-5 m: liquid between two walls on a
+                             moving substrate, lattices + skins, gravity, the IVF on.
+
+    .venv/bin/python bench/run.py                 # the full table (~6 min)
     .venv/bin/python bench/run.py --smoke         # a few steps, to check the harness
 
 Writes bench/results.csv and bench/results.md (ratios measured side by side in one run;
-absolute numbers depend on the machine).  Not a test: the machine is noisy.
+absolute numbers depend on the machine and its load).  Not a test: the machine is noisy.
 """
 from __future__ import annotations
 
@@ -19,24 +25,32 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DECK = os.path.join(ROOT, "bench", "box.lmp")
 PLUGIN = os.path.join(ROOT, "build", "capsph.so")
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
+DECKS = {"box": os.path.join(ROOT, "bench", "box.lmp"), "mix": os.path.join(ROOT, "bench", "tube_mix.lmp")}
 
-# (label, model, reach in L0): equal reach pairs the baseline with each of our models
+# (label, scene, model, reach in L0): equal reach pairs the baseline with each of our models
 CASES = [
-    ("taitwater (LAMMPS), reach 6 L0", "taitwater", 6.0),
-    ("sph/tait wendland2, reach 6 L0", "tait", 6.0),
-    ("taitwater (LAMMPS), reach 9 L0", "taitwater", 9.0),
-    ("sph/tait gaussian, reach 9 L0", "taitgauss", 9.0),
-    ("capillary model (tait+ipf+xsph+guard), reach 9 L0", "capillary", 9.0),
+    ("taitwater (LAMMPS), reach 6 L0", "box", "taitwater", 6.0),
+    ("sph/tait wendland2, reach 6 L0", "box", "tait", 6.0),
+    ("taitwater (LAMMPS), reach 9 L0", "box", "taitwater", 9.0),
+    ("sph/tait gaussian, reach 9 L0", "box", "taitgauss", 9.0),
+    ("liquid model, hybrid/overlay sph/tait + sph/ipf, reach 9 L0", "box", "capillary", 9.0),
+    ("liquid model, sph/capillary (one pass), reach 9 L0", "box", "fused", 9.0),
+    ("tube mix: taitwater (LAMMPS), reach 9 L0", "mix", "taitwater", 9.0),
+    ("tube mix: hybrid/overlay tait + ipf + wall + ivf", "mix", "hybrid", 9.0),
+    ("tube mix: sph/capillary (one pass)", "mix", "capillary", 9.0),
 ]
 
 
-def run_once(model, reach, n, steps, nprocs):
-    cmd = ["lmp", "-in", DECK, "-log", "none", "-var", "plugin", PLUGIN, "-var", "model", model,
-           "-var", "reach", str(reach), "-var", "N", str(n), "-var", "steps", str(steps)]
+def run_once(scene, model, reach, size, steps, nprocs):
+    cmd = ["lmp", "-in", DECKS[scene], "-log", "none", "-var", "plugin", PLUGIN, "-var", "model", model,
+           "-var", "steps", str(steps)]
+    if scene == "box":
+        cmd += ["-var", "reach", str(reach), "-var", "N", str(size["N"])]
+    else:
+        cmd += ["-var", "NX", str(size["NX"]), "-var", "NY", str(size["NY"])]
     if nprocs > 1:
         cmd = ["mpirun", "-np", str(nprocs)] + cmd
     out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=ENV).stdout
@@ -45,39 +59,54 @@ def run_once(model, reach, n, steps, nprocs):
         raise RuntimeError(f"no timing in the output of {' '.join(cmd)}:\n{out[-2000:]}")
     t, _, nsteps, natoms = loops[-1]
     neigh = re.findall(r"Total # of neighbors = (\d+)", out)
-    pairs = int(neigh[-1]) if neigh else 0
-    return float(t), int(nsteps), int(natoms), pairs
+    builds = re.findall(r"Neighbor list builds = (\d+)", out)
+    pair = re.findall(r"^Pair +\| +[0-9.eE+-]+ +\| +([0-9.eE+-]+)", out, re.M)
+    neighf = re.findall(r"^Neigh +\| +[0-9.eE+-]+ +\| +([0-9.eE+-]+)", out, re.M)
+    return {"time": float(t), "steps": int(nsteps), "atoms": int(natoms),
+            "pairs": int(neigh[-1]) if neigh else 0, "builds": int(builds[-1]) if builds else 0,
+            "pair_time": float(pair[-1]) if pair else float("nan"),
+            "neigh_time": float(neighf[-1]) if neighf else float("nan")}
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--smoke", action="store_true", help="tiny box, few steps, one repeat")
-    p.add_argument("--n", type=int, default=150, help="particles per side (150: 22500 particles)")
+    p.add_argument("--smoke", action="store_true", help="tiny scenes, few steps, one repeat")
+    p.add_argument("--n", type=int, default=150, help="box: particles per side (150: 22500 particles)")
+    p.add_argument("--nx", type=int, default=100, help="mix: liquid columns")
+    p.add_argument("--ny", type=int, default=150, help="mix: liquid rows (100 x 150: 20192 particles)")
     p.add_argument("--steps", type=int, default=100)
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--out", default=os.path.join(ROOT, "bench"))
     a = p.parse_args(argv)
     if a.smoke:
-        a.n, a.steps, a.repeats = 40, 5, 1
+        a.n, a.nx, a.ny, a.steps, a.repeats = 40, 20, 20, 5, 1
+    size = {"N": a.n, "NX": a.nx, "NY": a.ny}
+    samples = {}
+    for rep in range(a.repeats):
+        for nprocs in (1, 2):
+            for label, scene, model, reach in CASES:
+                r = run_once(scene, model, reach, size, a.steps, nprocs)
+                samples.setdefault((nprocs, label), []).append(r)
+                print(f"round {rep + 1}  np {nprocs}  {label:60s} {r['time']:8.3f} s", flush=True)
     rows = []
     for nprocs in (1, 2):
-        for label, model, reach in CASES:
-            times = []
-            for _ in range(a.repeats):
-                t, nsteps, natoms, pairs = run_once(model, reach, a.n, a.steps, nprocs)
-                times.append(t)
+        for label, scene, model, reach in CASES:
+            rs = samples[(nprocs, label)]
+            times = [r["time"] for r in rs]
             t = statistics.median(times)
-            rows.append({"ranks": nprocs, "case": label, "model": model, "reach_L0": reach,
-                         "atoms": natoms, "steps": nsteps, "time_s": t,
-                         "particle_steps_per_s": natoms * nsteps / t,
-                         "ns_per_pair": 1e9 * t / (nsteps * pairs) if pairs else float("nan"),
-                         "pairs": pairs, "repeats": len(times),
-                         "spread": (max(times) - min(times)) / t})
-            print(f"np {nprocs}  {label:55s} {rows[-1]['particle_steps_per_s']:12.4g} particle-steps/s", flush=True)
-    # ratios against the baseline of equal reach, and parallel efficiency
+            r0 = rs[0]
+            rows.append({"ranks": nprocs, "case": label, "scene": scene, "model": model, "reach_L0": reach,
+                         "atoms": r0["atoms"], "steps": r0["steps"], "time_s": t,
+                         "particle_steps_per_s": r0["atoms"] * r0["steps"] / t,
+                         "ns_per_pair": 1e9 * t / (r0["steps"] * r0["pairs"]) if r0["pairs"] else float("nan"),
+                         "pairs": r0["pairs"], "neigh_builds": r0["builds"],
+                         "pair_fraction": statistics.median(r["pair_time"] for r in rs) / t,
+                         "neigh_fraction": statistics.median(r["neigh_time"] for r in rs) / t,
+                         "repeats": len(times), "spread": (max(times) - min(times)) / t})
+    # ratios against the baseline of equal reach on the same scene, and parallel efficiency
     for r in rows:
         base = next(b for b in rows if b["model"] == "taitwater" and b["reach_L0"] == r["reach_L0"]
-                    and b["ranks"] == r["ranks"])
+                    and b["ranks"] == r["ranks"] and b["scene"] == r["scene"])
         r["time_vs_baseline"] = r["time_s"] / base["time_s"]
         serial = next(s for s in rows if s["case"] == r["case"] and s["ranks"] == 1)
         r["parallel_efficiency"] = serial["time_s"] / (r["ranks"] * r["time_s"])
@@ -88,12 +117,15 @@ def main(argv=None):
         w.writeheader()
         w.writerows(rows)
     with open(os.path.join(a.out, f"{tag}results.md"), "w") as fh:
-        fh.write(f"# capsph benchmark ({rows[0]['atoms']} particles, {a.steps} steps, median of {a.repeats})\n\n")
-        fh.write("| ranks | case | particle-steps/s | ns per pair | time vs LAMMPS sph/taitwater at equal reach | parallel efficiency |\n")
-        fh.write("|---|---|---|---|---|---|\n")
+        fh.write(f"# capsph benchmark ({a.steps} steps, median of {a.repeats} rounds; box {rows[0]['atoms']} "
+                 f"particles, tube mix {rows[-1]['atoms']})\n\n")
+        fh.write("| ranks | case | particle-steps/s | ns per pair | time vs LAMMPS sph/taitwater at equal reach "
+                 "| parallel efficiency | list builds | spread |\n")
+        fh.write("|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             fh.write(f"| {r['ranks']} | {r['case']} | {r['particle_steps_per_s']:.4g} | {r['ns_per_pair']:.3g} | "
-                     f"{r['time_vs_baseline']:.2f} | {r['parallel_efficiency']:.2f} |\n")
+                     f"{r['time_vs_baseline']:.2f} | {r['parallel_efficiency']:.2f} | {r['neigh_builds']} | "
+                     f"{r['spread']:.2f} |\n")
     print(f"wrote {os.path.join(a.out, tag + 'results.md')}")
     return 0
 

@@ -301,6 +301,38 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
               syi -= c.mj * o.wx * dvy;
               szi -= c.mj * o.wx * dvz;
             }
+          } else if (part == 1 && newton_pair) {
+            // near pairs (within the SPH support): SPH and IPF; with newton on the j parts
+            // are added in the same loop (the j of one i are distinct)
+#pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi, evi)
+            for (int q = 0; q < m; q++) {
+              const int j = js[q];
+              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+              const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+              const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
+              const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
+              PairOut o;
+              fluid_pair<K, IPF, DELTA, false, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
+                                                      dvx, dvy, dvz, rho[j], pf[j], o);
+              evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
+              fxi += dx * o.fpair;
+              fyi += dy * o.fpair;
+              fzi += dz * o.fpair;
+              drhoi += o.drho_i;
+              ff[3 * j] -= dx * o.fpair;
+              ff[3 * j + 1] -= dy * o.fpair;
+              if (DIM == 3) ff[3 * j + 2] -= dz * o.fpair;
+              drho[j] += o.drho_j;
+              if (do_xsph) {
+                sxi -= c.mj * o.wx * dvx;
+                syi -= c.mj * o.wx * dvy;
+                szi -= c.mj * o.wx * dvz;
+                xs[3 * j] += c.mi * o.wx * dvx;
+                xs[3 * j + 1] += c.mi * o.wx * dvy;
+                if (DIM == 3) xs[3 * j + 2] += c.mi * o.wx * dvz;
+              }
+            }
+            continue;
           } else if (part == 1) {
             // near pairs (within the SPH support): SPH and IPF
 #pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi, evi)
@@ -329,6 +361,26 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
               syi -= c.mj * o.wx * dvy;
               szi -= c.mj * o.wx * dvz;
             }
+          } else if (newton_pair) {
+            // far pairs: beyond the SPH support until the next build, the IPF alone; with
+            // newton on the j parts are added in the same loop (the j of one i are distinct)
+#pragma omp simd reduction(+ : fxi, fyi, fzi, evi)
+            for (int q = 0; q < m; q++) {
+              const int j = js[q];
+              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+              const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+              const double rsq = dx * dx + dy * dy + dz * dz;
+              double e;
+              const double fpair = ipf_fpair<IPF>(k, c.alpha_ipf, rsq, e);
+              evi += (j < nlocal ? 1.0 : eghost) * e;
+              fxi += dx * fpair;
+              fyi += dy * fpair;
+              fzi += dz * fpair;
+              ff[3 * j] -= dx * fpair;
+              ff[3 * j + 1] -= dy * fpair;
+              if (DIM == 3) ff[3 * j + 2] -= dz * fpair;
+            }
+            continue;
           } else {
             // far pairs: beyond the SPH support until the next build, the IPF alone
 #pragma omp simd reduction(+ : fxi, fyi, fzi, evi)
