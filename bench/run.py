@@ -103,6 +103,15 @@ def main(argv=None):
                          "pair_fraction": statistics.median(r["pair_time"] for r in rs) / t,
                          "neigh_fraction": statistics.median(r["neigh_time"] for r in rs) / t,
                          "repeats": len(times), "spread": (max(times) - min(times)) / t})
+    # hybrid/overlay prints no pair count (its sub-lists are skips of the master list): its
+    # pairs are those of the one-pass style on the same particles and reach
+    for r in rows:
+        if not r["pairs"]:
+            twin = [o for o in rows if o["scene"] == r["scene"] and o["reach_L0"] == r["reach_L0"]
+                    and o["ranks"] == r["ranks"] and o["pairs"] and o["model"] != "taitwater"]
+            if twin:
+                r["pairs"] = twin[-1]["pairs"]
+                r["ns_per_pair"] = 1e9 * r["time_s"] / (r["steps"] * r["pairs"])
     # ratios against the baseline of equal reach on the same scene, and parallel efficiency
     for r in rows:
         base = next(b for b in rows if b["model"] == "taitwater" and b["reach_L0"] == r["reach_L0"]

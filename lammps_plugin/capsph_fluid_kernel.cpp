@@ -5,11 +5,13 @@
      continuity (Eq. 3.15), pressure + Monaghan viscosity (Eqs. 3.16-3.19, 3.31), the XSPH
      sum (Eq. 3.20), delta-SPH (Molteni & Colagrossi 2009), the IPF (Eqs. 3.24-3.26), the
      IVF (Eqs. 3.27-3.30) and the wall force (Monaghan & Kajtar 2009),
-   every formula from capsph_model.h.  The loop is templated on the kernel, the dimension,
-   the IPF core (C != 0), delta-SPH and the solid terms (IVF, wall: only in runs whose
-   type pair has them), so that a term that is off costs nothing.  The fast path computes
-   a chunk of pairs with `omp simd` (gathers), then adds the j parts; steps that tally
-   energy or a per-pair virial take the scalar path with the same pair function. */
+   every formula from capsph_model.h.  Each run is split at the build into contact pairs
+   (within the IVF's or the wall's reach: every term, a plain loop), near pairs (SPH and
+   IPF) and far pairs (IPF alone), the last two in `omp simd` loops (gathers and conflict-
+   free scatters: the j of one i are distinct).  The loop is templated on the kernel, z or
+   not, the IPF form (none, attraction, core), delta-SPH and the solid terms, so that a term
+   that is off costs nothing.  Steps that tally per-atom energy or a pair virial take a
+   plain loop over every pair with the same pair function. */
 
 #include "capsph_fluid_base.h"
 
@@ -122,6 +124,52 @@ inline void fluid_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom &a
   o.fpair = fpair;
 }
 
+// the i sums of a pair loop, and the arrays the plain loops write
+struct ISums {
+  double fx = 0.0, fy = 0.0, fz = 0.0, drho = 0.0, sx = 0.0, sy = 0.0, sz = 0.0, ev = 0.0;
+};
+struct Arrays {
+  const double *x, *v, *rho, *pf;
+  double *f, *drho, *xs;    // xs = nullptr: no XSPH sum
+  int nlocal, newton;
+  double eghost;            // a ghost pair's share of the energy (newton off: 1/2)
+};
+
+/* one pair with every term and z: the i sums, the j parts (Newton's third law; not for a
+   ghost j with newton off); returns the pair's output (for per-pair tallies) */
+template <class K, int IPF, bool DELTA, bool ENERGY>
+inline PairOut full_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom &a, int j, const Arrays &A,
+                         ISums &si, double d[3])
+{
+  d[0] = a.x - A.x[3 * j];
+  d[1] = a.y - A.x[3 * j + 1];
+  d[2] = a.z - A.x[3 * j + 2];
+  const double dvx = a.vx - A.v[3 * j], dvy = a.vy - A.v[3 * j + 1], dvz = a.vz - A.v[3 * j + 2];
+  PairOut o;
+  fluid_pair<K, IPF, DELTA, true, ENERGY>(k, c, a, d[0], d[1], d[2], d[0] * d[0] + d[1] * d[1] + d[2] * d[2],
+                                          dvx, dvy, dvz, A.rho[j], A.pf[j], o);
+  si.ev += (j < A.nlocal ? 1.0 : A.eghost) * o.evdwl;
+  const double fx = d[0] * o.fpair + o.fvx, fy = d[1] * o.fpair + o.fvy, fz = d[2] * o.fpair + o.fvz;
+  si.fx += fx;
+  si.fy += fy;
+  si.fz += fz;
+  si.drho += o.drho_i;
+  si.sx -= c.mj * o.wx * dvx;
+  si.sy -= c.mj * o.wx * dvy;
+  si.sz -= c.mj * o.wx * dvz;
+  if (!A.newton && j >= A.nlocal) return o;
+  A.f[3 * j] -= fx;
+  A.f[3 * j + 1] -= fy;
+  A.f[3 * j + 2] -= fz;
+  A.drho[j] += o.drho_j;
+  if (A.xs) {
+    A.xs[3 * j] += c.mi * o.wx * dvx;
+    A.xs[3 * j + 1] += c.mi * o.wx * dvy;
+    A.xs[3 * j + 2] += c.mi * o.wx * dvz;
+  }
+  return o;
+}
+
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -218,10 +266,9 @@ static Consts loop_consts(int kernel, double h, int dim, double C, double D, dou
 }
 
 /* ----------------------------------------------------------------------
-   fast path: per run of one j type, its near pairs (SPH + IPF) and its far pairs (IPF
-   alone) in chunks computed with omp simd into buffers (the i sums reduced in
-   registers), then the j parts added; runs with the IVF or the wall force (few pairs)
-   take every term in a plain loop
+   fast path: per run of one j type, its contact pairs (every term, a plain loop), its near
+   pairs (SPH + IPF) and its far pairs (IPF alone) in omp-simd loops that add the j parts as
+   they go; the i sums are reduced in registers
 ------------------------------------------------------------------------- */
 
 template <class K, int DIM, int IPF, bool DELTA, bool SOLID>
@@ -244,9 +291,8 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
   const Consts k = loop_consts(kernel, h, domain->dimension, ipf_C, ipf_D, ipf_h1f, ipf_h2f);
 
   const double eghost = newton_pair ? 1.0 : 0.5;    // a ghost pair's share of the energy
+  const Arrays arr = {xx, vv, rho, pf, ff, drho, do_xsph ? xs : nullptr, nlocal, newton_pair, eghost};
   double evsum = 0.0;
-  constexpr int CH = 128;
-  alignas(64) double bfx[CH], bfy[CH], bfz[CH], bdr[CH], bsx[CH], bsy[CH], bsz[CH];
 
   for (int ii = ii_begin; ii < ii_end; ii++) {
     const int i = ilist[ii];
@@ -266,205 +312,80 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
     for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
       const int *sg = &seg[5 * s];    // jtype, then the contact, near and far pairs' bounds
       const CapsphPairCoeff c = pc[itype * n1 + sg[0]];
-      for (int part = (SOLID ? 0 : 1); part < 3; part++) {
-        if (part == 2 && IPF == 0) break;
-        for (int b = sg[1 + part]; b < sg[2 + part]; b += CH) {
-          const int m = std::min(CH, sg[2 + part] - b);
-          const int *const __restrict js = js_all + b;
-          if (SOLID && part == 0) {
-            // contact pairs (within the IVF's or the wall's reach, or types at different z):
-            // every term, with z, a plain loop
-            for (int q = 0; q < m; q++) {
-              const int j = js[q];
-              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1], dz = a.z - xx[3 * j + 2];
-              const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1], dvz = a.vz - vv[3 * j + 2];
-              PairOut o;
-              if (eflag_global)
-                fluid_pair<K, IPF, DELTA, true, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
-                                                       dvx, dvy, dvz, rho[j], pf[j], o);
-              else
-                fluid_pair<K, IPF, DELTA, true, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
-                                                        dvx, dvy, dvz, rho[j], pf[j], o);
-              evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
-              bfx[q] = dx * o.fpair + o.fvx;
-              bfy[q] = dy * o.fpair + o.fvy;
-              bfz[q] = dz * o.fpair + o.fvz;
-              bdr[q] = o.drho_j;
-              bsx[q] = c.mi * o.wx * dvx;
-              bsy[q] = c.mi * o.wx * dvy;
-              bsz[q] = c.mi * o.wx * dvz;
-              fxi += bfx[q];
-              fyi += bfy[q];
-              fzi += bfz[q];
-              drhoi += o.drho_i;
-              sxi -= c.mj * o.wx * dvx;
-              syi -= c.mj * o.wx * dvy;
-              szi -= c.mj * o.wx * dvz;
-            }
-          } else if (part == 1 && newton_pair) {
-            // near pairs (within the SPH support): SPH and IPF; with newton on the j parts
-            // are added in the same loop (the j of one i are distinct)
-#pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi, evi)
-            for (int q = 0; q < m; q++) {
-              const int j = js[q];
-              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
-              const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
-              const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
-              const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
-              PairOut o;
-              fluid_pair<K, IPF, DELTA, false, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
-                                                      dvx, dvy, dvz, rho[j], pf[j], o);
-              evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
-              fxi += dx * o.fpair;
-              fyi += dy * o.fpair;
-              fzi += dz * o.fpair;
-              drhoi += o.drho_i;
-              ff[3 * j] -= dx * o.fpair;
-              ff[3 * j + 1] -= dy * o.fpair;
-              if (DIM == 3) ff[3 * j + 2] -= dz * o.fpair;
-              drho[j] += o.drho_j;
-              if (do_xsph) {
-                sxi -= c.mj * o.wx * dvx;
-                syi -= c.mj * o.wx * dvy;
-                szi -= c.mj * o.wx * dvz;
-                xs[3 * j] += c.mi * o.wx * dvx;
-                xs[3 * j + 1] += c.mi * o.wx * dvy;
-                if (DIM == 3) xs[3 * j + 2] += c.mi * o.wx * dvz;
-              }
-            }
-            continue;
-          } else if (part == 1) {
-            // near pairs (within the SPH support): SPH and IPF
-#pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi, evi)
-            for (int q = 0; q < m; q++) {
-              const int j = js[q];
-              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
-              const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
-              const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
-              const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
-              PairOut o;
-              fluid_pair<K, IPF, DELTA, false, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz,
-                                                      dvx, dvy, dvz, rho[j], pf[j], o);
-              evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
-              bfx[q] = dx * o.fpair;
-              bfy[q] = dy * o.fpair;
-              bfz[q] = dz * o.fpair;
-              bdr[q] = o.drho_j;
-              bsx[q] = c.mi * o.wx * dvx;
-              bsy[q] = c.mi * o.wx * dvy;
-              bsz[q] = c.mi * o.wx * dvz;
-              fxi += bfx[q];
-              fyi += bfy[q];
-              fzi += bfz[q];
-              drhoi += o.drho_i;
-              sxi -= c.mj * o.wx * dvx;
-              syi -= c.mj * o.wx * dvy;
-              szi -= c.mj * o.wx * dvz;
-            }
-          } else if (newton_pair) {
-            // far pairs: beyond the SPH support until the next build, the IPF alone; with
-            // newton on the j parts are added in the same loop (the j of one i are distinct)
-#pragma omp simd reduction(+ : fxi, fyi, fzi, evi)
-            for (int q = 0; q < m; q++) {
-              const int j = js[q];
-              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
-              const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
-              const double rsq = dx * dx + dy * dy + dz * dz;
-              double e;
-              const double fpair = ipf_fpair<IPF>(k, c.alpha_ipf, rsq, e);
-              evi += (j < nlocal ? 1.0 : eghost) * e;
-              fxi += dx * fpair;
-              fyi += dy * fpair;
-              fzi += dz * fpair;
-              ff[3 * j] -= dx * fpair;
-              ff[3 * j + 1] -= dy * fpair;
-              if (DIM == 3) ff[3 * j + 2] -= dz * fpair;
-            }
-            continue;
-          } else {
-            // far pairs: beyond the SPH support until the next build, the IPF alone
-#pragma omp simd reduction(+ : fxi, fyi, fzi, evi)
-            for (int q = 0; q < m; q++) {
-              const int j = js[q];
-              const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
-              const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
-              const double rsq = dx * dx + dy * dy + dz * dz;
-              double e;
-              const double fpair = ipf_fpair<IPF>(k, c.alpha_ipf, rsq, e);
-              evi += (j < nlocal ? 1.0 : eghost) * e;
-              bfx[q] = dx * fpair;
-              bfy[q] = dy * fpair;
-              bfz[q] = dz * fpair;
-              fxi += bfx[q];
-              fyi += bfy[q];
-              fzi += bfz[q];
-            }
-          }
-          // the j parts (Newton's third law); the j of one i are distinct, so the scatter
-          // has no conflict within a chunk (omp simd: gather, add, scatter)
-          const bool full = part < 2;
-          if (SOLID && part == 0) {
-            for (int q = 0; q < m; q++) {
-              const int j = js[q];
-              if (!newton_pair && j >= nlocal) continue;
-              ff[3 * j] -= bfx[q];
-              ff[3 * j + 1] -= bfy[q];
-              ff[3 * j + 2] -= bfz[q];
-              drho[j] += bdr[q];
-              if (do_xsph) {
-                xs[3 * j] += bsx[q];
-                xs[3 * j + 1] += bsy[q];
-                xs[3 * j + 2] += bsz[q];
-              }
-            }
-          } else if (newton_pair) {
-            if (full && do_xsph) {
-#pragma omp simd
-              for (int q = 0; q < m; q++) {
-                const int j = js[q];
-                ff[3 * j] -= bfx[q];
-                ff[3 * j + 1] -= bfy[q];
-                if (DIM == 3) ff[3 * j + 2] -= bfz[q];
-                drho[j] += bdr[q];
-                xs[3 * j] += bsx[q];
-                xs[3 * j + 1] += bsy[q];
-                if (DIM == 3) xs[3 * j + 2] += bsz[q];
-              }
-            } else if (full) {
-#pragma omp simd
-              for (int q = 0; q < m; q++) {
-                const int j = js[q];
-                ff[3 * j] -= bfx[q];
-                ff[3 * j + 1] -= bfy[q];
-                if (DIM == 3) ff[3 * j + 2] -= bfz[q];
-                drho[j] += bdr[q];
-              }
-            } else {
-#pragma omp simd
-              for (int q = 0; q < m; q++) {
-                const int j = js[q];
-                ff[3 * j] -= bfx[q];
-                ff[3 * j + 1] -= bfy[q];
-                if (DIM == 3) ff[3 * j + 2] -= bfz[q];
-              }
-            }
-          } else {
-            for (int q = 0; q < m; q++) {
-              const int j = js[q];
-              if (j >= nlocal) continue;
-              ff[3 * j] -= bfx[q];
-              ff[3 * j + 1] -= bfy[q];
-              if (DIM == 3) ff[3 * j + 2] -= bfz[q];
-              if (!full) continue;
-              drho[j] += bdr[q];
-              if (do_xsph) {
-                xs[3 * j] += bsx[q];
-                xs[3 * j + 1] += bsy[q];
-                if (DIM == 3) xs[3 * j + 2] += bsz[q];
-              }
-            }
-          }
+      const int *const __restrict js = js_all;
+
+      // contact pairs (within the IVF's or the wall's reach, or types at different z): every
+      // term, with z, a plain loop
+      if (SOLID) {
+        ISums ci;
+        double d[3];
+        for (int q = sg[1]; q < sg[2]; q++) {
+          if (eflag_global) full_pair<K, IPF, DELTA, true>(k, c, a, js[q], arr, ci, d);
+          else full_pair<K, IPF, DELTA, false>(k, c, a, js[q], arr, ci, d);
         }
+        fxi += ci.fx;
+        fyi += ci.fy;
+        fzi += ci.fz;
+        drhoi += ci.drho;
+        sxi += ci.sx;
+        syi += ci.sy;
+        szi += ci.sz;
+        evi += ci.ev;
+      }
+
+      /* near pairs (within the SPH support): SPH and IPF.  The j parts are added in the same
+         loop: the j of one i are distinct, so the gathers and scatters of a vector do not
+         conflict; with newton off a ghost j gets a zero (jw = 0) */
+#pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi, evi)
+      for (int q = sg[2]; q < sg[3]; q++) {
+        const int j = js[q];
+        const double jw = (newton_pair || j < nlocal) ? 1.0 : 0.0;
+        const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+        const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+        const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
+        const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
+        PairOut o;
+        fluid_pair<K, IPF, DELTA, false, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz, dvx, dvy,
+                                                dvz, rho[j], pf[j], o);
+        evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
+        fxi += dx * o.fpair;
+        fyi += dy * o.fpair;
+        fzi += dz * o.fpair;
+        drhoi += o.drho_i;
+        const double fj = jw * o.fpair;
+        ff[3 * j] -= dx * fj;
+        ff[3 * j + 1] -= dy * fj;
+        if (DIM == 3) ff[3 * j + 2] -= dz * fj;
+        drho[j] += jw * o.drho_j;
+        if (do_xsph) {
+          const double wi = c.mj * o.wx, wj = jw * c.mi * o.wx;
+          sxi -= wi * dvx;
+          syi -= wi * dvy;
+          szi -= wi * dvz;
+          xs[3 * j] += wj * dvx;
+          xs[3 * j + 1] += wj * dvy;
+          if (DIM == 3) xs[3 * j + 2] += wj * dvz;
+        }
+      }
+
+      // far pairs: beyond the SPH support until the next build, the IPF alone
+      if (IPF == 0) continue;
+#pragma omp simd reduction(+ : fxi, fyi, fzi, evi)
+      for (int q = sg[3]; q < sg[4]; q++) {
+        const int j = js[q];
+        const double jw = (newton_pair || j < nlocal) ? 1.0 : 0.0;
+        const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+        const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+        double e;
+        const double fpair = ipf_fpair<IPF>(k, c.alpha_ipf, dx * dx + dy * dy + dz * dz, e);
+        evi += (j < nlocal ? 1.0 : eghost) * e;
+        fxi += dx * fpair;
+        fyi += dy * fpair;
+        fzi += dz * fpair;
+        const double fj = jw * fpair;
+        ff[3 * j] -= dx * fj;
+        ff[3 * j + 1] -= dy * fj;
+        if (DIM == 3) ff[3 * j + 2] -= dz * fj;
       }
     }
     ff[3 * i] += fxi;
@@ -489,53 +410,39 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
 template <class K, int IPF> void CapsphFluidBase::eval_tally()
 {
   double **x = atom->x, **v = atom->vest, **f = atom->f;
-  const double *rho = atom->rho;
-  double *drho = atom->drho;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int n1 = atom->ntypes + 1;
   const Consts k = loop_consts(kernel, h, domain->dimension, ipf_C, ipf_D, ipf_h1f, ipf_h2f);
+  const Arrays arr = {x[0], v[0], atom->rho, pfac, f[0], atom->drho, xsph_flag ? xsph[0] : nullptr,
+                      nlocal, newton_pair, 1.0};
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
-    const IAtom a = {x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], rho[i], pfac[i],
-                     atom->mass[itype] / rho[i]};
+    const IAtom a = {x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], atom->rho[i], pfac[i],
+                     atom->mass[itype] / atom->rho[i]};
+    ISums si;
+    double d[3];
     for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
       const CapsphPairCoeff &c = pc[itype * n1 + seg[5 * s]];
       for (int q = seg[5 * s + 1]; q < seg[5 * s + 4]; q++) {
         const int j = jsorted[q];
-        const double dx = a.x - x[j][0], dy = a.y - x[j][1], dz = a.z - x[j][2];
-        const double dvx = a.vx - v[j][0], dvy = a.vy - v[j][1], dvz = a.vz - v[j][2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        PairOut o;
-        fluid_pair<K, IPF, true, true, true>(k, c, a, dx, dy, dz, rsq, dvx, dvy, dvz, rho[j], pfac[j], o);
-        const double fx = dx * o.fpair + o.fvx, fy = dy * o.fpair + o.fvy, fz = dz * o.fpair + o.fvz;
-        f[i][0] += fx;
-        f[i][1] += fy;
-        f[i][2] += fz;
-        drho[i] += o.drho_i;
-        if (xsph_flag) {
-          xsph[i][0] -= c.mj * o.wx * dvx;
-          xsph[i][1] -= c.mj * o.wx * dvy;
-          xsph[i][2] -= c.mj * o.wx * dvz;
-        }
-        if (newton_pair || j < nlocal) {
-          f[j][0] -= fx;
-          f[j][1] -= fy;
-          f[j][2] -= fz;
-          drho[j] += o.drho_j;
-          if (xsph_flag) {
-            xsph[j][0] += c.mi * o.wx * dvx;
-            xsph[j][1] += c.mi * o.wx * dvy;
-            xsph[j][2] += c.mi * o.wx * dvz;
-          }
-        }
-        ev_tally(i, j, nlocal, newton_pair, o.evdwl, 0.0, o.fpair, dx, dy, dz);
+        const PairOut o = full_pair<K, IPF, true, true>(k, c, a, j, arr, si, d);
+        ev_tally(i, j, nlocal, newton_pair, o.evdwl, 0.0, o.fpair, d[0], d[1], d[2]);
         if (o.fvx != 0.0 || o.fvy != 0.0 || o.fvz != 0.0)
-          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, o.fvx, o.fvy, o.fvz, dx, dy, dz);
+          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, o.fvx, o.fvy, o.fvz, d[0], d[1], d[2]);
       }
+    }
+    f[i][0] += si.fx;
+    f[i][1] += si.fy;
+    f[i][2] += si.fz;
+    atom->drho[i] += si.drho;
+    if (xsph_flag) {
+      xsph[i][0] += si.sx;
+      xsph[i][1] += si.sy;
+      xsph[i][2] += si.sz;
     }
   }
 }

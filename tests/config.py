@@ -25,15 +25,36 @@ def make(seed=7):
     return x, v, rho, types
 
 
-def write_data(path, x, v, rho, types):
+def write_data(path, x, v, rho, types, masses=None):
+    """A LAMMPS data file (atom_style sph) of the configuration; masses per type (default M)."""
+    masses = masses or M
     with open(path, "w") as fh:
         fh.write("capsph style-test configuration\n\n")
-        fh.write(f"{len(x)} atoms\n3 atom types\n\n")
+        fh.write(f"{len(x)} atoms\n{len(masses)} atom types\n\n")
         fh.write(f"0 {NX * L0} xlo xhi\n0 {NY * L0} ylo yhi\n{-0.5 * L0} {0.5 * L0} zlo zhi\n\n")
-        fh.write("Masses\n\n" + "".join(f"{t} {M[t]}\n" for t in (1, 2, 3)) + "\n")
+        fh.write("Masses\n\n" + "".join(f"{t} {masses[t]}\n" for t in sorted(masses)) + "\n")
         fh.write("Atoms # sph\n\n")
         for k in range(len(x)):
-            fh.write(f"{k + 1} {types[k]} {rho[k]} 0.0 1.0 {x[k, 0]} {x[k, 1]} 0.0\n")
+            fh.write(f"{k + 1} {types[k]} {rho[k]} 0.0 1.0 {x[k, 0]} {x[k, 1]} {x[k, 2]}\n")
         fh.write("\nVelocities\n\n")
         for k in range(len(x)):
             fh.write(f"{k + 1} {v[k, 0]} {v[k, 1]} 0.0\n")
+
+
+def slab_on_plate(lx=5e-4, ylo=-3e-4, yhi=5e-4, extra=""):
+    """LAMMPS lines of a 2D box periodic in x with a liquid lattice (type 1, 10 rows) over a
+    solid lattice (type 2, 10 rows), spacing L0, the first liquid row L0 above the last solid
+    row, columns aligned; groups liquid and solid, masses rho0 L0^2.  `extra` goes after the
+    create_atoms (more atoms)."""
+    return f"""region box block 0 {lx} {ylo} {yhi} {-0.5 * L0} {0.5 * L0} units box
+create_box 2 box
+lattice sq {L0} origin 0.5 0.5 0.0
+region liq block INF INF 0.0 {10 * L0} INF INF units box
+region sol block INF INF {-10 * L0} 0.0 INF INF units box
+create_atoms 1 region liq
+create_atoms 2 region sol
+{extra}
+group liquid type 1
+group solid type 2
+mass * {1000.0 * L0 * L0}
+"""

@@ -3,6 +3,7 @@ silent physics mistakes; and exact continuation across runs and restarts."""
 import numpy as np
 import pytest
 
+import config
 from lmp_run import LammpsError, read_dump_last, run_lmp, thermo_table
 
 L0 = 2.5e-5
@@ -13,17 +14,7 @@ dimension 2
 atom_style sph
 atom_modify map array
 boundary p f p
-region box block 0 5e-4 -3e-4 5e-4 -1.25e-5 1.25e-5 units box
-create_box 2 box
-lattice sq 2.5e-5 origin 0.5 0.5 0.0
-region liq block INF INF 0.0 2.5e-4 INF INF units box
-region sol block INF INF -2.5e-4 0.0 INF INF units box
-create_atoms 1 region liq
-create_atoms 2 region sol
-{extra_atoms}
-group liquid type 1
-group solid type 2
-mass * 6.25e-7
+{geometry}
 set group all sph/rho 1000.0
 pair_style sph/capillary wendland2 {h} floor yes {solid} {ps_extra}
 pair_coeff 1 1 sph 1000.0 42.0 0.2 ipf 5.42e-4
@@ -43,6 +34,7 @@ DEFAULT = dict(units="si", h=7.5e-5, solid="solid 2", ps_extra="", ivfL0=L0, ext
 
 def scene(**kw):
     v = dict(DEFAULT, **kw)
+    v["geometry"] = config.slab_on_plate(extra=v.pop("extra_atoms"))
     return SCENE.format(**v)
 
 
@@ -188,17 +180,7 @@ atom_modify map array
 boundary p f p
 newton on
 comm_modify vel yes
-region box block 0 5e-4 -3e-4 5e-4 -1.25e-5 1.25e-5 units box
-create_box 2 box
-lattice sq 2.5e-5 origin 0.5 0.5 0.0
-region liq block INF INF 0.0 2.5e-4 INF INF units box
-region sol block INF INF -2.5e-4 0.0 INF INF units box
-create_atoms 1 region liq
-create_atoms 2 region sol
-group liquid type 1
-group solid type 2
-mass * 6.25e-7
-set group all sph/rho 1000.0
+""" + config.slab_on_plate() + """set group all sph/rho 1000.0
 set group liquid sph/rho 1010.0
 velocity liquid create 1e-6 4928 dist gaussian
 variable vx atom 0.02*sin(6.283*y/2.5e-4)

@@ -43,17 +43,7 @@ def make_config(seed=11, skin_z=0.0):
 
 def write_data(path, x, v, rho, types):
     masses = {1: config.M[1], 2: config.M[2], 3: config.M[3], 4: config.M[1], 5: config.M[1]}
-    with open(path, "w") as fh:
-        fh.write("capsph fused-style test configuration\n\n")
-        fh.write(f"{len(x)} atoms\n5 atom types\n\n")
-        fh.write(f"0 {config.NX * L0} xlo xhi\n0 {config.NY * L0} ylo yhi\n{-0.5 * L0} {0.5 * L0} zlo zhi\n\n")
-        fh.write("Masses\n\n" + "".join(f"{t} {masses[t]}\n" for t in range(1, 6)) + "\n")
-        fh.write("Atoms # sph\n\n")
-        for k in range(len(x)):
-            fh.write(f"{k + 1} {types[k]} {rho[k]} 0.0 1.0 {x[k, 0]} {x[k, 1]} {x[k, 2]}\n")
-        fh.write("\nVelocities\n\n")
-        for k in range(len(x)):
-            fh.write(f"{k + 1} {v[k, 0]} {v[k, 1]} 0.0\n")
+    config.write_data(path, x, v, rho, types, masses)
 
 
 def model_lines(fused, kernel="wendland2", core=0.0, floor="no", extra_ivf=""):

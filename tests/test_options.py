@@ -152,16 +152,7 @@ units si
 dimension 2
 atom_style sph
 boundary p f p
-region box block 0 {Lx} -6e-4 6e-4 -1.25e-5 1.25e-5 units box
-create_box 2 box
-lattice sq 2.5e-5 origin 0.5 0.5 0.0
-region liq block INF INF 0.0 2.5e-4 INF INF units box
-region sol block INF INF -2.5e-4 0.0 INF INF units box
-create_atoms 1 region liq
-create_atoms 2 region sol
-group liquid type 1
-group solid type 2
-mass * 6.25e-7
+{geometry}
 set group all sph/rho 1000.0
 velocity liquid set 0.1 0.0 0.0 units box
 pair_style sph/ivf
@@ -185,7 +176,7 @@ def test_ivf_on_the_ideal_lattice_is_one_contact_per_column(opt, expected):
     step (one solid particle at exactly r = L0 per first-row particle; here r = L0 is exact) and
     for the smooth weight of any reach (its normalisation)."""
     ncol = 20
-    text = LATTICE.format(Lx=ncol * 2.5e-5, opt=opt)
+    text = LATTICE.format(geometry=config.slab_on_plate(lx=ncol * L0, ylo=-6e-4, yhi=6e-4), opt=opt)
     fl = thermo_table(run_lmp(text))["c_fl"][0]
     assert fl == pytest.approx(-2 * 0.003 * 0.1 * ncol * expected, rel=1e-9)
 
