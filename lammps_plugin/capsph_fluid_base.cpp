@@ -296,6 +296,7 @@ void CapsphFluidBase::sort_list()
   int **firstneigh = list->firstneigh;
   const int *type = atom->type;
   double **x = atom->x;
+  const double *const xx = x[0];
   const int n1 = atom->ntypes + 1;
   bigint total = 0;
   for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]];
@@ -319,6 +320,7 @@ void CapsphFluidBase::sort_list()
 
   const double margin = neighbor->ago == 0 ? neighbor->skin : 2.0 * neighbor->skin;
   std::vector<double> nearsq(n1 * n1), contactsq(n1 * n1);
+  std::vector<int> farkey(n1 * n1);    // the class of a pair beyond the near ones: far (2) or dropped (3)
   for (int it = 1; it < n1; it++)
     for (int jt = 1; jt < n1; jt++) {
       const CapsphPairCoeff &q = pc[it * n1 + jt];
@@ -328,8 +330,9 @@ void CapsphFluidBase::sort_list()
         rc = HUGE_VAL;    // types at different z: every pair with z, as contact pairs
         offplane = 1;
       }
-      nearsq[it * n1 + jt] = rn * rn;
-      contactsq[it * n1 + jt] = rc < HUGE_VAL ? rc * rc : HUGE_VAL;
+      nearsq[it * n1 + jt] = q.any ? rn * rn : -1.0;
+      contactsq[it * n1 + jt] = !q.any ? -1.0 : (rc < HUGE_VAL ? rc * rc : HUGE_VAL);
+      farkey[it * n1 + jt] = q.any && q.alpha_ipf != 0.0 ? 2 : 3;
     }
 
   // per i: count the pairs of each (jtype, class), then place them: class 0 contact, 1 near,
@@ -342,19 +345,21 @@ void CapsphFluidBase::sort_list()
     const int itype = type[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const CapsphPairCoeff *row = &pc[itype * n1];
     std::fill(count.begin(), count.end(), 0);
     key.resize(jnum);
+    int *const kk = key.data();
+    const double *const cs = &contactsq[itype * n1], *const ns = &nearsq[itype * n1];
+    const int *const fk = &farkey[itype * n1];
+    const double xi = xx[3 * i], yi = xx[3 * i + 1], zi = xx[3 * i + 2];
+#pragma omp simd
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int t = type[j];
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double dx = xi - xx[3 * j], dy = yi - xx[3 * j + 1], dz = zi - xx[3 * j + 2];
       const double rsq = dx * dx + dy * dy + dz * dz;
-      const int p = itype * n1 + t;
-      const int c = !row[t].any ? 3 : rsq < contactsq[p] ? 0 : rsq < nearsq[p] ? 1 : (row[t].alpha_ipf != 0.0 ? 2 : 3);
-      key[jj] = 4 * t + c;
-      count[key[jj]]++;
+      kk[jj] = 4 * t + (rsq < cs[t] ? 0 : (rsq < ns[t] ? 1 : fk[t]));
     }
+    for (int jj = 0; jj < jnum; jj++) count[kk[jj]]++;
     segstart[ii] = (int) seg.size() / 5;
     for (int t = 1; t < n1; t++) {
       if (!(count[4 * t] + count[4 * t + 1] + count[4 * t + 2])) continue;

@@ -139,6 +139,7 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   template <class K> void eval_kernel(int tally);
   template <class K, int DIM, int IPF, bool DELTA, bool SOLID> void eval_fast(int ii_begin, int ii_end);
   template <class K, int IPF> void eval_tally();
+  template <class K, int IPF> double energy_pass();
 };
 
 }    // namespace LAMMPS_NS

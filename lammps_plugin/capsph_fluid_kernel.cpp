@@ -126,13 +126,12 @@ inline void fluid_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom &a
 
 // the i sums of a pair loop, and the arrays the plain loops write
 struct ISums {
-  double fx = 0.0, fy = 0.0, fz = 0.0, drho = 0.0, sx = 0.0, sy = 0.0, sz = 0.0, ev = 0.0;
+  double fx = 0.0, fy = 0.0, fz = 0.0, drho = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
 };
 struct Arrays {
   const double *x, *v, *rho, *pf;
   double *f, *drho, *xs;    // xs = nullptr: no XSPH sum
   int nlocal, newton;
-  double eghost;            // a ghost pair's share of the energy (newton off: 1/2)
 };
 
 /* one pair with every term and z: the i sums, the j parts (Newton's third law; not for a
@@ -148,7 +147,6 @@ inline PairOut full_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom 
   PairOut o;
   fluid_pair<K, IPF, DELTA, true, ENERGY>(k, c, a, d[0], d[1], d[2], d[0] * d[0] + d[1] * d[1] + d[2] * d[2],
                                           dvx, dvy, dvz, A.rho[j], A.pf[j], o);
-  si.ev += (j < A.nlocal ? 1.0 : A.eghost) * o.evdwl;
   const double fx = d[0] * o.fpair + o.fvx, fy = d[1] * o.fpair + o.fvy, fz = d[2] * o.fpair + o.fvz;
   si.fx += fx;
   si.fy += fy;
@@ -195,8 +193,8 @@ void CapsphFluidBase::compute(int eflag, int vflag)
     for (int i = 0; i < n; i++) xsph[i][0] = xsph[i][1] = xsph[i][2] = 0.0;
   }
 
-  // the fast path tallies the global energy itself (the global virial comes from fdotr);
-  // per-atom energy or virial, or a pair virial (newton off), take the scalar tally path
+  // the fast path adds the global energy by a pass of its own (the global virial comes from
+  // fdotr); per-atom energy or virial, or a pair virial (newton off), take the tally path
   const int tally = eflag_atom || vflag_either;
   switch (kernel) {
     case GAUSSIAN: eval_kernel<Gaussian>(tally); break;
@@ -290,9 +288,7 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
   const int n1 = atom->ntypes + 1;
   const Consts k = loop_consts(kernel, h, domain->dimension, ipf_C, ipf_D, ipf_h1f, ipf_h2f);
 
-  const double eghost = newton_pair ? 1.0 : 0.5;    // a ghost pair's share of the energy
-  const Arrays arr = {xx, vv, rho, pf, ff, drho, do_xsph ? xs : nullptr, nlocal, newton_pair, eghost};
-  double evsum = 0.0;
+  const Arrays arr = {xx, vv, rho, pf, ff, drho, do_xsph ? xs : nullptr, nlocal, newton_pair};
 
   for (int ii = ii_begin; ii < ii_end; ii++) {
     const int i = ilist[ii];
@@ -307,7 +303,7 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
     a.rho = rho[i];
     a.pf = pf[i];
     a.V = atom->mass[itype] / a.rho;
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, sxi = 0.0, syi = 0.0, szi = 0.0, evi = 0.0;
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, sxi = 0.0, syi = 0.0, szi = 0.0;
 
     for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
       const int *sg = &seg[5 * s];    // jtype, then the contact, near and far pairs' bounds
@@ -319,10 +315,7 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
       if (SOLID) {
         ISums ci;
         double d[3];
-        for (int q = sg[1]; q < sg[2]; q++) {
-          if (eflag_global) full_pair<K, IPF, DELTA, true>(k, c, a, js[q], arr, ci, d);
-          else full_pair<K, IPF, DELTA, false>(k, c, a, js[q], arr, ci, d);
-        }
+        for (int q = sg[1]; q < sg[2]; q++) full_pair<K, IPF, DELTA, false>(k, c, a, js[q], arr, ci, d);
         fxi += ci.fx;
         fyi += ci.fy;
         fzi += ci.fz;
@@ -330,13 +323,12 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
         sxi += ci.sx;
         syi += ci.sy;
         szi += ci.sz;
-        evi += ci.ev;
       }
 
       /* near pairs (within the SPH support): SPH and IPF.  The j parts are added in the same
          loop: the j of one i are distinct, so the gathers and scatters of a vector do not
          conflict; with newton off a ghost j gets a zero (jw = 0) */
-#pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi, evi)
+#pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi)
       for (int q = sg[2]; q < sg[3]; q++) {
         const int j = js[q];
         const double jw = (newton_pair || j < nlocal) ? 1.0 : 0.0;
@@ -345,9 +337,8 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
         const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
         const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
         PairOut o;
-        fluid_pair<K, IPF, DELTA, false, true>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz, dvx, dvy,
-                                                dvz, rho[j], pf[j], o);
-        evi += (j < nlocal ? 1.0 : eghost) * o.evdwl;
+        fluid_pair<K, IPF, DELTA, false, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz, dvx, dvy,
+                                                 dvz, rho[j], pf[j], o);
         fxi += dx * o.fpair;
         fyi += dy * o.fpair;
         fzi += dz * o.fpair;
@@ -370,7 +361,7 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
 
       // far pairs: beyond the SPH support until the next build, the IPF alone
       if (IPF == 0) continue;
-#pragma omp simd reduction(+ : fxi, fyi, fzi, evi)
+#pragma omp simd reduction(+ : fxi, fyi, fzi)
       for (int q = sg[3]; q < sg[4]; q++) {
         const int j = js[q];
         const double jw = (newton_pair || j < nlocal) ? 1.0 : 0.0;
@@ -378,7 +369,6 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
         const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
         double e;
         const double fpair = ipf_fpair<IPF>(k, c.alpha_ipf, dx * dx + dy * dy + dz * dz, e);
-        evi += (j < nlocal ? 1.0 : eghost) * e;
         fxi += dx * fpair;
         fyi += dy * fpair;
         fzi += dz * fpair;
@@ -397,9 +387,51 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
       xs[3 * i + 1] += syi;
       if (DIM == 3 || SOLID) xs[3 * i + 2] += szi;
     }
-    evsum += evi;
   }
-  if (eflag_global) eng_vdwl += evsum;
+  if (eflag_global) eng_vdwl += energy_pass<K, IPF>();
+}
+
+/* ----------------------------------------------------------------------
+   the global energy (IPF, Eq. 3.24, and the wall potential) on the steps that ask for it:
+   a pass of its own, so that the force loops carry no energy
+------------------------------------------------------------------------- */
+
+template <class K, int IPF> double CapsphFluidBase::energy_pass()
+{
+  const double *const xx = atom->x[0];
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int n1 = atom->ntypes + 1;
+  const double eghost = force->newton_pair ? 1.0 : 0.5;
+  const Consts k = loop_consts(kernel, h, domain->dimension, ipf_C, ipf_D, ipf_h1f, ipf_h2f);
+  double esum = 0.0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const double xi = xx[3 * i], yi = xx[3 * i + 1], zi = xx[3 * i + 2];
+    for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
+      const int *sg = &seg[5 * s];
+      const CapsphPairCoeff &c = pc[type[i] * n1 + sg[0]];
+      if (IPF != 0) {
+#pragma omp simd reduction(+ : esum)
+        for (int q = sg[1]; q < sg[4]; q++) {
+          const int j = jsorted[q];
+          const double dx = xi - xx[3 * j], dy = yi - xx[3 * j + 1], dz = zi - xx[3 * j + 2];
+          double e;
+          ipf_fpair<IPF>(k, c.alpha_ipf, dx * dx + dy * dy + dz * dz, e);
+          esum += (j < nlocal ? 1.0 : eghost) * e;
+        }
+      }
+      if (c.wall_pre == 0.0) continue;
+      for (int q = sg[1]; q < sg[2]; q++) {    // the wall force acts on contact pairs only
+        const int j = jsorted[q];
+        const double dx = xi - xx[3 * j], dy = yi - xx[3 * j + 1], dz = zi - xx[3 * j + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        double fwl;
+        esum += (j < nlocal ? 1.0 : eghost) * wall_energy_force(sqrt(rsq), rsq, c.wall_pre, c.inv_hw, fwl, true);
+      }
+    }
+  }
+  return esum;
 }
 
 /* ----------------------------------------------------------------------
@@ -416,7 +448,7 @@ template <class K, int IPF> void CapsphFluidBase::eval_tally()
   const int n1 = atom->ntypes + 1;
   const Consts k = loop_consts(kernel, h, domain->dimension, ipf_C, ipf_D, ipf_h1f, ipf_h2f);
   const Arrays arr = {x[0], v[0], atom->rho, pfac, f[0], atom->drho, xsph_flag ? xsph[0] : nullptr,
-                      nlocal, newton_pair, 1.0};
+                      nlocal, newton_pair};
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
