@@ -52,6 +52,15 @@ def test_example_runs_without_error(name):
 
 
 @pytest.mark.parametrize("name", EXAMPLES)
+def test_example_runs_with_the_guard(name):
+    """Issue 14: a user who copies an example gets a run that stops with a message when it goes
+    unstable, not NaN output and exit 0: every example deck defines fix sph/guard."""
+    text = open(os.path.join(ROOT, deck(name))).read()
+    assert any(line.split("#")[0].split()[2:4] == ["sph/guard"] or "sph/guard" in line.split("#")[0]
+               for line in text.splitlines() if line.split("#")[0].strip())
+
+
+@pytest.mark.parametrize("name", EXAMPLES)
 def test_example_writes_only_into_runs_examples(name):
     """Decks print their results; any file a deck writes goes to runs/examples/."""
     text = open(os.path.join(ROOT, deck(name))).read()
