@@ -56,8 +56,7 @@ def test_example_runs_with_the_guard(name):
     """Issue 14: a user who copies an example gets a run that stops with a message when it goes
     unstable, not NaN output and exit 0: every example deck defines fix sph/guard."""
     text = open(os.path.join(ROOT, deck(name))).read()
-    assert any(line.split("#")[0].split()[2:4] == ["sph/guard"] or "sph/guard" in line.split("#")[0]
-               for line in text.splitlines() if line.split("#")[0].strip())
+    assert any("sph/guard" in line.split("#")[0] for line in text.splitlines())
 
 
 @pytest.mark.parametrize("name", EXAMPLES)
