@@ -4,8 +4,8 @@
      h, kernel, per-type rho0, c, solid, spacing, floor mode; the XSPH sum it computes.
    - CapsphIVF: a style with the interfacial viscous force (sph/ivf, sph/capillary).
    - CapsphIntegrator: fix sph/xsph (the XSPH coefficient psi).
-   A style is found by its name (force->pair_match, which looks into hybrid sub-styles;
-   modify->find_fix_by_style) and then cast to the interface: a wrong class is an error,
+   A style is found by its name (force->pair_match, which looks into hybrid sub-styles; the
+   fix list by style) and then cast to the interface: a wrong class is an error,
    not a silent null pointer.  Shared parameters (h, L0) are checked against the fluid's
    with a message naming both values (check_same). */
 #ifndef CAPSPH_COUPLING_H
@@ -20,6 +20,7 @@
 #include "pair.h"
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -107,14 +108,19 @@ inline CapsphIVF *find_ivf(LAMMPS *lmp)
   return nullptr;
 }
 
-// fix sph/xsph instances (by style), one at most is supported by the fluid's XSPH sum
+/* the first fix sph/xsph (by style; the fluid's XSPH sum serves one).  The fix list is read
+   directly: Modify::find_fix_by_style of 29Sep2021 is gone from later versions, whose
+   get_fix_by_style is not in 29Sep2021 */
 inline CapsphIntegrator *find_integrator(LAMMPS *lmp)
 {
-  const int ifix = lmp->modify->find_fix_by_style("^sph/xsph$");
-  if (ifix < 0) return nullptr;
-  auto *ig = dynamic_cast<CapsphIntegrator *>(lmp->modify->fix[ifix]);
-  if (!ig) lmp->error->all(FLERR, "capsph: fix {} is not the capsph integrator", lmp->modify->fix[ifix]->id);
-  return ig;
+  for (int k = 0; k < lmp->modify->nfix; k++) {
+    Fix *f = lmp->modify->fix[k];
+    if (strcmp(f->style, "sph/xsph") != 0) continue;
+    auto *ig = dynamic_cast<CapsphIntegrator *>(f);
+    if (!ig) lmp->error->all(FLERR, "capsph: fix {} is not the capsph integrator", f->id);
+    return ig;
+  }
+  return nullptr;
 }
 
 /* a parameter given to two styles must agree (relative 1e-10): an error naming both values
