@@ -1,17 +1,17 @@
 /* capsph: pair_style sph/ivf - interfacial viscous force between liquid and solid
-   particles (MODEL.md Eqs. 3.27-3.30): F_i = -(S / (L0/2)) eta* (v_i - v_j), r <= L0;
-   or, with 'smooth', a smooth weight of reach f L0 normalised to one contact area per
-   interfacial particle, optionally on the tangential part of v_i - v_j (Eq. 3.28). */
+   particles (MODEL.md Eqs. 3.27-3.30): F_i = -(S / (L0/2)) eta* (v_i - v_j), r <= L0,
+   or the smooth weight normalised to one contact per interfacial particle. */
 #ifndef CAPSPH_PAIR_SPH_IVF_H
 #define CAPSPH_PAIR_SPH_IVF_H
 
 #include "pair.h"
 
-#include <string>
+#include "capsph_coupling.h"
+#include "capsph_pair_table.h"
 
 namespace LAMMPS_NS {
 
-class PairCapsphIVF : public Pair {
+class PairCapsphIVF : public Pair, public CapsphIVF {
  public:
   PairCapsphIVF(class LAMMPS *);
   ~PairCapsphIVF() override;
@@ -31,28 +31,21 @@ class PairCapsphIVF : public Pair {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
+  // CapsphIVF
+  double ivf_gamma_max(int type) const override;
+  double ivf_L0(int itype, int jtype) const override;
+
  protected:
-  double **etastar;    // per type pair interfacial viscosity eta* (Pa s)
-  double **L0;         // per type pair particle spacing: the force acts for r <= L0
-  double **gamma;      // drag coefficient: 2 eta* (2D, per metre of depth), 2 eta* L0 (3D)
-  int **active;
-  int any_active;      // 0: every eta* is zero, the style costs nothing
-  double **reach;      // smooth mode: reach of the weight in units of L0 (0: Eq. 3.30's step)
-  double **dcontact;   // smooth mode: the contact distance (L0) at which one contact is complete
-  double **wref;       // smooth mode: the weight sum of the ideal contact (normalisation)
-  int **tangential;    // 1: only the part of v_i - v_j perpendicular to r_ij (Eq. 3.28)
-  int any_smooth;
-  double *wsum;        // per atom (local + ghost): sum of the smooth weights to solids
+  CapsphTable::Table table;
+  int p_on, p_L0, p_etastar, p_smooth, p_tang, p_gamma;   // p_gamma: the drag coefficient (init_one)
+  int p_contact, p_sref;   // smooth: the contact distance (L0) and its weight sum s_ref (init_one)
+  int any_active;    // 0: every eta* is zero, the style costs nothing
+  int any_smooth;    // some pair has the smooth weight: a weight pass before the forces
+  CapsphFluid *fluid;
+  double *wsum;      // per atom (local + ghost): the liquid particles' weight sums s_i
   int nmax;
-
-  int *solid;          // per type, from pair_style sph/tait: the liquid side of a pair is not solid
-
-  void allocate();
-  template <int SMOOTH> void eval();
-  std::string options(int, int) const;
-
- public:
-  static double ideal_contact_weight(double f, double d, int dim);
+  std::string row(int i, int j) const;
+  void weight_sums();
 };
 
 }    // namespace LAMMPS_NS
