@@ -20,6 +20,7 @@
 #include "memory.h"
 #include "update.h"
 
+#include <cstring>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -29,17 +30,20 @@ static const char cmd[] = "compute sph/pressure";
 ComputeCapsphPressure::ComputeCapsphPressure(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), pressure(nullptr), fluid(nullptr)
 {
-  if (narg != 3) error->all(FLERR, "Illegal {} command: expected compute ID group sph/pressure", cmd);
-  peratom_flag = 1;
-  size_peratom_cols = 0;
-  scalar_flag = 1;
-  extscalar = 0;
-  fluid = CapsphCoupling::find_fluid(lmp);
-  double B;
-  if (tait_B(B)) {
-    scalar = B;
-    invoked_scalar = update->ntimestep;
+  if (narg > 4 || (narg == 4 && strcmp(arg[3], "B") != 0))
+    error->all(FLERR, "Illegal {} command: expected compute ID group sph/pressure [B]", cmd);
+  // per-atom pressure, or (keyword B) the Tait B as a global scalar: not both, since an
+  // atom-style variable's c_ID takes a compute's global value before its per-atom vector
+  // and would read B for every atom
+  if (narg == 4) {
+    scalar_flag = 1;
+    extscalar = 0;
+  } else {
+    peratom_flag = 1;
+    size_peratom_cols = 0;
   }
+  fluid = CapsphCoupling::find_fluid(lmp);
+  if (scalar_flag && tait_B(scalar)) invoked_scalar = update->ntimestep;
 }
 
 ComputeCapsphPressure::~ComputeCapsphPressure() { memory->destroy(pressure); }

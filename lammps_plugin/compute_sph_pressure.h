@@ -1,5 +1,5 @@
 /* capsph: compute sph/pressure - the per-atom EOS pressure of the fluid style
-   (MODEL.md Eq. 3.16 with the floor of Eq. 6.1), and its Tait B as a global scalar. */
+   (MODEL.md Eq. 3.16 with the floor of Eq. 6.1), or (keyword B) its Tait B as a global scalar. */
 #ifndef CAPSPH_COMPUTE_SPH_PRESSURE_H
 #define CAPSPH_COMPUTE_SPH_PRESSURE_H
 

@@ -6,16 +6,20 @@ smoothly and breaks at a 3.2-3.3 mm gap (15 ms; the thesis: 15.2 ms) into a top 
 bottom drop.  Without it the stretched liquid is under tension and falls to the tensile
 instability: it foams (densities up to 1.2 rho0, pieces tearing off and re-joining) and
 breaks later, at 3.5-4.2 mm depending on round-off - not the thesis's 'never'
-(docs/bridge.md: our c = 42 m/s makes the tension 200x the thesis's)."""
+(docs/bridge.md: our c = 42 m/s makes the tension 200x the thesis's); with the energy-
+consistent wall (2026-12) the foam also tears single particles off fast enough to leave
+the box, and the guard stops the run naming one of them: either outcome is the tensile
+instability the floor prevents."""
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
 
-from lmp_run import run_lmp, thermo_table
+from lmp_run import LammpsError, run_lmp, thermo_table
 from pylib.measure import BridgeRupture
 
-REDUCED = {"L0": 5e-5, "tequil": 0.005, "U": 0.15, "mode": "top", "gapmax": 4.0e-3, "nframes": 80}
+REDUCED = {"L0": 5e-5, "tequil": 0.005, "U": 0.15, "mode": "top", "gapmax": 4.0e-3, "nframes": 80,
+           "alpha2": 4.9e-4}      # ~65 deg with the energy-consistent wall (docs/tube.md)
 
 
 @pytest.fixture(scope="module")
@@ -23,7 +27,12 @@ def bridges(tmp_path_factory):
     out = tmp_path_factory.mktemp("bridge")
 
     def stretch(floor):
-        text = run_lmp("inputs/bridge.in", dict(REDUCED, floor=floor, out=out / floor), timeout=1200)
+        try:
+            text = run_lmp("inputs/bridge.in", dict(REDUCED, floor=floor, out=out / floor), timeout=1200)
+        except LammpsError as err:
+            if floor == "yes":
+                raise
+            return err                         # the guard stopped the unstable run (below)
         a = BridgeRupture(str(out / floor / f"top_U0.15_floor{floor}" / "bridge.dump")).run()
         a.thermo = thermo_table(text)          # the stretch's thermo
         return a
@@ -51,6 +60,12 @@ def test_floor_gives_a_clean_rupture_and_the_tait_eos_alone_a_foam(bridges):
     assert s["rupture_gap"] is not None and s["rupture_gap"] < 3.6e-3
     assert torn_and_rejoined(y.results.connected) == 0
     assert max(y.thermo["c_rhomax"]) < 1.06 * 1000.0
+    if isinstance(n, LammpsError):
+        # with the energy-consistent wall the instability tears single particles off the
+        # foam, fast enough to leave the box: the guard stops the run and names one
+        assert "fix sph/guard: particle" in n.message
+        assert "left the box" in n.message or "leave the box" in n.message or "density" in n.message
+        return
     assert torn_and_rejoined(n.results.connected) >= 2
     assert max(n.thermo["c_rhomax"]) > 1.1 * 1000.0
 

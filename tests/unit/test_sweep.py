@@ -303,8 +303,10 @@ def test_mpi4py_mode_runs_two_cases_on_two_ranks(tmp_path):
     assert "2 done, 0 skipped, 0 failed" in p.stdout
     s = sweep.sweep_from_dict(d, root=root)
     assert len(s.groups) == 2
-    assert {f"[rank {k}]" for k in (0, 1)} <= {line.split("]")[0] + "]" for line in p.stdout.splitlines()
-                                               if line.startswith("[rank")}
+    # each rank reports its case; mpirun forwards the ranks' lines through one pipe, where a
+    # loaded machine can splice them, so look for each rank's tag, not at line starts
+    out = p.stdout + p.stderr
+    assert all(f"[rank {k}]" in out for k in (0, 1)), out
     for case in s.cases:
         assert done_record(case)["status"] == "done"
         assert os.path.exists(case.path("ke.txt"))
