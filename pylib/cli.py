@@ -2,6 +2,7 @@
 
     python -m pylib <scene> RUN_DIR [options]      one measurement on a run folder
     python -m pylib tube-table ROOT                the angle-vs-Ca table of a set of tube runs
+    python -m pylib slip-table ROOT                the IVF's slip length from a set of channel runs
     python -m pylib bridge-table ROOT              the rupture and transfer table of bridge runs
     python -m pylib calibrate --theta 40 ...       the model constants for a target fluid
     python -m pylib sweep DEFINITION [options]     a set of deck cases (docs/sweeps.md)
@@ -24,7 +25,7 @@ import warnings
 
 from . import io, report
 from .measure import MEASUREMENTS
-from .studies import bridge_table, calibrate, tube_table
+from .studies import bridge_table, calibrate, slip_table, tube_table
 from .sweep import SweepError
 from .sweep import cli as sweep_cli
 
@@ -90,6 +91,10 @@ def run_tube_table(args) -> int:
     return run_table(lambda: tube_table.tube_table(args.root, args.t_start, args.out), tube_table.summary_line)
 
 
+def run_slip_table(args) -> int:
+    return run_table(lambda: slip_table.slip_table(args.root, args.t_start, args.out), slip_table.summary_line)
+
+
 def run_bridge_table(args) -> int:
     return run_table(lambda: bridge_table.bridge_table(args.root, args.out), bridge_table.summary_line)
 
@@ -141,6 +146,12 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--t-start", type=float, help="average after this time (s); default half the run")
     t.add_argument("--out", help="output folder (default ROOT)")
     t.set_defaults(handler=run_tube_table)
+    sl = sub.add_parser("slip-table", help="slip length of the IVF from a set of channel runs (Eq. 3.29)",
+                        description="slip-length table of the channel runs under ROOT (the channel_slip sweep)")
+    sl.add_argument("root", metavar="ROOT", help="folder holding the channel run folders")
+    sl.add_argument("--t-start", type=float, default=0.035, help="average after this time (s); default 0.035")
+    sl.add_argument("--out", help="output folder (default ROOT)")
+    sl.set_defaults(handler=run_slip_table)
     b = sub.add_parser("bridge-table", help="rupture-mode and transfer-ratio table and plots of a set of bridge runs",
                        description="table of the bridge runs under ROOT (inputs/bridge.in and the bridge "
                                    "sweeps' layout): rupture mode at 3 mm and at the end, rupture gap, omega")
