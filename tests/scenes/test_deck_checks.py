@@ -1,0 +1,79 @@
+"""Deck variables are checked before any work (issue 14): a bad -var stops the deck at its
+top with one line naming the deck, the variable, the value and what is allowed (print +
+quit 1, inputs/include/setup/check.lmp), before any atom is created and before meta.json is
+written; the line survives a pipe (no MPI abort)."""
+import os
+import subprocess
+import time
+
+import pytest
+
+from lmp_run import MPI_ENV, PLUGIN, ROOT
+
+# (deck, bad variables, words the message must contain)
+BAD = [
+    ("tube", {"direction": "sideways"}, ["direction sideways is not allowed", "advancing, receding"]),
+    ("tube", {"U": 0}, ["-var U 0 is out of range", "need U > 0"]),
+    ("tube", {"U": -1}, ["-var U -1 is out of range", "need U > 0"]),
+    ("tube", {"L0": 0}, ["-var L0 0 is out of range", "L0 <= 0.00012", "particles across the tube"]),
+    ("tube", {"L0": -1e-4}, ["-var L0 -0.0001 is out of range", "L0 >= 1.2e-06"]),
+    ("tube", {"L0": 1e-2}, ["-var L0 0.01 is out of range", "L0 <= 0.00012"]),
+    ("tube", {"tdamp": 0.02}, ["-var tdamp 0.02 is out of range", "tdamp <= 0.015"]),
+    ("tube", {"nframes": 0}, ["-var nframes 0 is out of range", "nframes >= 1"]),
+    ("tube", {"duration": -1}, ["-var duration -1 is out of range", "duration >= 0"]),
+    ("tube", {"kernel": "quintic"}, ["-var kernel quintic is not allowed", "wendland2, gaussian, cubic"]),
+    ("tube", {"floor": "maybe"}, ["-var floor maybe is not allowed", "yes, no"]),
+    ("tube", {"c": 0}, ["-var c 0 is out of range", "need c > 0"]),
+    ("bridge", {"mode": "sideways"}, ["-var mode sideways is not allowed", "top, both"]),
+    ("bridge", {"U": 0}, ["-var U 0 is out of range", "need U > 0"]),
+    ("bridge", {"U": -1}, ["-var U -1 is out of range"]),
+    ("bridge", {"L0": 0}, ["-var L0 0 is out of range", "particles across the gap"]),
+    ("bridge", {"L0": -1e-4}, ["-var L0 -0.0001 is out of range"]),
+    ("bridge", {"L0": 1e-2}, ["-var L0 0.01 is out of range", "L0 <= 0.0001"]),
+    ("bridge", {"gapmax": 5e-4}, ["-var gapmax 0.0005 is out of range", "gapmax > 0.001"]),
+    ("bridge", {"alpha2top": -1e-4}, ["-var alpha2top -0.0001 is out of range"]),
+    ("droplet", {"L0": 0}, ["-var L0 0 is out of range"]),
+    ("sessile", {"Wp": 1e-4}, ["-var Wp 0.0001 is out of range", "wider than the drop"]),
+    ("slab", {"adapt": "maybe"}, ["-var adapt maybe is not allowed"]),
+    ("channel", {"L0": 1e-2}, ["-var L0 0.01 is out of range"]),
+    ("poiseuille", {"umax": 0}, ["-var umax 0 is out of range"]),
+]
+
+
+def run_deck(deck, variables, out):
+    cmd = ["lmp", "-in", f"inputs/{deck}.in", "-log", "none", "-var", "plugin", PLUGIN, "-var", "out", str(out)]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    t0 = time.time()
+    # through a shell pipe into a file, as a user would: '> file 2>&1'
+    log = out.parent / f"{out.name}.txt"
+    shell = " ".join(f"'{c}'" for c in cmd) + f" > '{log}' 2>&1"
+    p = subprocess.run(shell, shell=True, cwd=ROOT, env=dict(os.environ, **MPI_ENV), timeout=120)
+    return p.returncode, log.read_text(), time.time() - t0
+
+
+@pytest.mark.parametrize("deck,variables,words", BAD,
+                         ids=[f"{d}-" + "-".join(f"{k}{v}" for k, v in b.items()) for d, b, _ in BAD])
+def test_a_bad_variable_stops_the_deck_at_its_top(tmp_path, deck, variables, words):
+    out = tmp_path / "out"
+    rc, text, seconds = run_deck(deck, variables, out)
+    assert rc != 0
+    lines = [l for l in text.splitlines() if l.startswith(f"{deck}.in: -var")]
+    assert len(lines) == 1, text
+    for w in words:
+        assert w in lines[0], lines[0]
+    assert "Created" not in text and "Step" not in text and "ERROR" not in text   # no work, no abort
+    assert not os.path.exists(out) or not any("meta.json" in f for _, _, fs in os.walk(out) for f in fs)
+    assert seconds < 20.0       # ~0.5 s on an idle core; generous under load
+
+
+def test_good_values_pass_the_checks(tmp_path):
+    """The defaults (and a value at a bound) pass: the deck goes on to its work (here the tube stops
+    at once, on an equilibrium file that exists)."""
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "given.restart").write_text("")
+    rc, text, _ = run_deck("tube", {"equil": out / "given.restart", "stop_after_equil": "yes", "tdamp": 0.015},
+                           out)
+    assert rc == 0 and "tube.in: -var" not in text
+    assert f"equilibrium in {out / 'given.restart'}" in text
