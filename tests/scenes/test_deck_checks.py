@@ -77,3 +77,29 @@ def test_good_values_pass_the_checks(tmp_path):
                            out)
     assert rc == 0 and "tube.in: -var" not in text
     assert f"equilibrium in {out / 'given.restart'}" in text
+
+
+# ------------------------------------------------------- the equilibrium file, keyed by values
+
+TINY = {"tube": {"L0": "1e-4", "tequil": "1e-4", "tdamp": "0", "c": "42"},
+        "bridge": {"L0": "1e-4", "tequil": "1e-4", "c": "42"}}
+RESPELT = {"tube": {"L0": "0.0001", "tequil": "1.0e-4", "tdamp": "0.0", "c": "42.0", "g": "9.80"},
+           "bridge": {"L0": "1.0e-4", "tequil": "0.00010", "c": "4.2e1", "gapmax": "4.50e-3"}}
+
+
+@pytest.mark.parametrize("deck", ["tube", "bridge"])
+def test_the_equilibrium_file_is_named_by_values_not_text(tmp_path, deck):
+    """The sweep's prepare run writes the equilibrium once; a case that spells the same values
+    differently (-var L0 0.0001 for 1e-4, c 42.0 for 42) finds that file and does no work."""
+    out = tmp_path / "out"
+    rc, first, _ = run_deck(deck, dict(TINY[deck], stop_after_equil="yes"), out)
+    assert rc == 0, first
+    assert "Loop time" in first                                  # it equilibrated
+    rc, second, _ = run_deck(deck, dict(RESPELT[deck], stop_after_equil="yes"), out)
+    assert rc == 0, second
+    assert "Loop time" not in second                             # found: no second equilibration
+    name = [l for l in first.splitlines() if l.startswith("equilibrium in ")]
+    assert name and name == [l for l in second.splitlines() if l.startswith("equilibrium in ")]
+    files = sorted(os.listdir(out))
+    assert [f for f in files if "restart" in f or f.endswith(".part")] == [os.path.basename(name[0].split()[-1])]
+    assert "_L0.0001_" in name[0] and "_c42_" in name[0]
