@@ -135,7 +135,7 @@ def require_columns(path: str, needed) -> dict:
         raise MissingColumnError(
             f"{path}: the dump lacks column(s) {', '.join(missing)} (it has "
             f"{' '.join(head['columns'])}); dump them, e.g. 'dump ... custom N file id type "
-            f"x y z vx vy vz c_rho v_P' with 'include inputs/include/pressure.lmp'")
+            f"x y z vx vy vz c_rho v_P' with 'include inputs/include/physics/pressure.lmp'")
     return head
 
 

@@ -17,7 +17,7 @@ The tables are measured, not assumed (docs/calibration.md):
   is close to linear; targets are interpolated.
 
 All at L0 = 2.5e-5 m, h = 3 L0, c = 42 m/s and the other defaults of
-``inputs/include/model.lmp`` (the decks rescale alpha1, alpha2 and av with L0).
+``inputs/include/setup/model.lmp`` (the decks rescale alpha1, alpha2 and av with L0).
 A target outside a table's measured range is an error unless ``--extrapolate``.
 """
 from __future__ import annotations

@@ -8,7 +8,7 @@ from lmp_run import LammpsError, read_dump_last, run_lmp, thermo_table
 
 L0 = 2.5e-5
 SCENE = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units {units}
 dimension 2
 atom_style sph
@@ -123,7 +123,7 @@ def test_ipf_cutoff_below_the_spacing_warns():
 
 
 SINGLE_IPF = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension 2
 atom_style sph
@@ -172,7 +172,7 @@ def test_dtlimit_h_must_be_the_fluid_h():
 # ---------------------------------------------------------------- exact continuation
 
 CONTINUE = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension 2
 atom_style sph
@@ -204,7 +204,7 @@ write_dump all custom {out}/final.dump id x y vx vy modify format float %.17g
 RESTART = """run {n}
 write_restart {out}/cont.restart
 clear
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 read_restart {out}/cont.restart
 neigh_modify exclude type 2 2
 neighbor 7.5e-6 bin

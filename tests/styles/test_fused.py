@@ -23,7 +23,7 @@ DECK = os.path.join(os.path.dirname(os.path.dirname(__file__)), "decks", "fused.
 
 def make_config(seed=11, skin_z=0.0):
     """config.make() (liquid, solid 2 below, solid 3 above) plus a skin row on each solid
-    surface at half the spacing (types 4 and 5), as inputs/include/skin_plate.lmp builds
+    surface at half the spacing (types 4 and 5), as inputs/include/build/skin_plate.lmp builds
     (which puts them at z = L0/2 of the 2D slab: skin_z)."""
     x, v, rho, types = config.make(seed)
     n = config.NX

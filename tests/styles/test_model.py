@@ -8,7 +8,7 @@ from lmp_run import read_dump_last, run_lmp, thermo_table
 PATCH = "tests/decks/patch.lmp"
 
 PAIR2 = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension 2
 atom_style sph
@@ -88,7 +88,7 @@ def test_forces_on_solids_are_the_reaction_of_the_liquid():
 
 
 SLIDE = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension ${dim}
 atom_style sph

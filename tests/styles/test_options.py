@@ -153,7 +153,7 @@ def test_smooth_ivf_matches_its_formula(configuration, style, tangential):
 
 
 LATTICE = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension 2
 atom_style sph
@@ -202,7 +202,7 @@ def test_ivf_on_the_ideal_lattice_is_one_contact_per_column(opt, f):
 # ---------------------------------------------------------------- floor reset
 
 FLOOR = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension 2
 atom_style sph

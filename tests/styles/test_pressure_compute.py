@@ -1,4 +1,4 @@
-"""compute sph/pressure (the dump column v_P of every scene, through inputs/include/pressure.lmp):
+"""compute sph/pressure (the dump column v_P of every scene, through inputs/include/physics/pressure.lmp):
 the per-atom EOS pressure of Eq. 3.16 with the fluid's floor (Eq. 6.1), against the formula,
 and its B = c^2 rho0 / 7 as the global vector the meta.json takes."""
 import numpy as np
@@ -7,7 +7,7 @@ import pytest
 from lmp_run import read_dump_last, run_lmp, thermo_table
 
 DECK = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension 2
 atom_style sph
@@ -22,7 +22,7 @@ set group all sph/rho v_r
 pair_style sph/tait wendland2 7.5e-5 floor {floor}
 pair_coeff 1 1 1000.0 10.0 0.1
 neighbor 2.5e-6 bin
-include inputs/include/pressure.lmp
+include inputs/include/physics/pressure.lmp
 compute tb all sph/pressure B
 variable B equal c_tb
 thermo_style custom step v_B

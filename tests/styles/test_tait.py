@@ -42,7 +42,7 @@ def test_shear_wave_decays_exponentially_with_viscosity_proportional_to_alpha_c(
 
 
 NOISE_BOX = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension 2
 atom_style sph
@@ -89,7 +89,7 @@ def test_acoustic_stability_without_viscosity():
 
 
 DIVERGENCE = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension ${dim}
 atom_style sph
@@ -139,7 +139,7 @@ def test_continuity_rate_is_minus_rho_div_v(tmp_path, kernel, dim):
 
 
 BAD = """
-include inputs/include/plugin.lmp
+include inputs/include/setup/plugin.lmp
 units si
 dimension 2
 atom_style {astyle}

@@ -39,7 +39,7 @@ def test_identification_inverts_the_tables():
     assert a1 == pytest.approx(5.42e-4, rel=0.03)
     av = calibrate.av_for(0.04)["av"]
     assert calibrate.eta_for(av) == pytest.approx(0.04, rel=1e-9)
-    assert av == pytest.approx(0.225, rel=0.03)       # inputs/include/model.lmp
+    assert av == pytest.approx(0.225, rel=0.03)       # inputs/include/setup/model.lmp
     a2 = calibrate.alpha2_for(65.0)["alpha2"]
     assert 4.5e-4 < a2 < 5.0e-4
     # another alpha1: the angle depends on alpha2/alpha1 only, so alpha2 scales with it
