@@ -116,6 +116,53 @@ def fit_dynamic_angle(ca, theta_d, theta_s, form: str = "eq2.9") -> PowerLawFit:
                          form=form)
 
 
+@dataclass
+class CoxVoinovFit:
+    """theta_d^3 - theta_s^3 = k Ca (angles in rad, Ca > 0 advancing, < 0 receding):
+    k = 9 ln(L / L_s) in the Cox-Voinov law, with its standard error."""
+    k: float
+    k_err: float
+    ln_L_over_Ls: float
+    ln_L_over_Ls_err: float
+    chi2_dof: float
+    n: int
+
+    def as_dict(self) -> dict:
+        return dict(self.__dict__)
+
+    def length_ratio(self) -> float:
+        """L / L_s = exp(k / 9)."""
+        return math.exp(self.ln_L_over_Ls)
+
+
+def fit_cox_voinov(ca, theta_d, theta_s: float, theta_d_err=None) -> CoxVoinovFit:
+    """Least-squares slope through the origin of ``theta_d^3 - theta_s^3`` (rad^3) against
+    the signed ``ca`` (Cox 1986, Voinov 1976: theta_d^3 = theta_s^3 + 9 Ca ln(L/L_s)); angles
+    in degrees.  ``theta_d_err`` (deg) weights each point by 1 / (3 theta_d^2 sigma)^2; the
+    slope's error is scaled by sqrt(chi2/dof) when that exceeds 1 (scatter beyond the error
+    bars, e.g. from a model error), so it never claims more than the points support."""
+    x = np.asarray(ca, dtype=float)
+    th = np.radians(np.asarray(theta_d, dtype=float))
+    y = th ** 3 - math.radians(theta_s) ** 3
+    if theta_d_err is None:
+        sig = np.ones_like(y)
+    else:
+        sig = np.maximum(3.0 * th ** 2 * np.radians(np.asarray(theta_d_err, dtype=float)), 1e-12)
+    ok = np.isfinite(x) & np.isfinite(y) & np.isfinite(sig) & (x != 0)
+    if ok.sum() < 2:
+        raise EmptySelectionError(f"a Cox-Voinov fit needs at least 2 points with Ca != 0, got {int(ok.sum())}")
+    x, y, w = x[ok], y[ok], 1.0 / sig[ok] ** 2
+    k = float((w * x * y).sum() / (w * x * x).sum())
+    n = int(ok.sum())
+    chi2 = float((w * (y - k * x) ** 2).sum()) / max(n - 1, 1)
+    k_err = math.sqrt(1.0 / (w * x * x).sum())
+    if theta_d_err is None:
+        k_err *= math.sqrt(chi2)          # unweighted: the error from the residual scatter
+    else:
+        k_err *= math.sqrt(max(chi2, 1.0))
+    return CoxVoinovFit(k, k_err, k / 9.0, k_err / 9.0, chi2 if theta_d_err is not None else float("nan"), n)
+
+
 # -- channel-flow parabolas ----------------------------------------------------------------
 def noslip_parabola(z, z_lo: float, z_hi: float, G_over_eta: float):
     """Analytic no-slip profile G/(2 eta) (z - z_lo)(z_hi - z)."""

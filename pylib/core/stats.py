@@ -185,11 +185,14 @@ class Steadiness:
         return dict(self.__dict__)
 
 
-def steadiness(t, x, z: float = 3.0) -> Steadiness:
+def steadiness(t, x, z: float = 3.0, tolerance: float = 0.0) -> Steadiness:
     """Is ``x(t)`` steady over the window given?  Least-squares line x = a + b t; the slope's
     standard error from the residual scatter, times sqrt(2 tau_int) of the residuals for
-    their correlation.  'steady' if |b| <= z sigma_b, else 'transient'.  A window shorter
-    than ~50 tau_int underestimates tau_int and so calls some steady series transient."""
+    their correlation.  'steady' if |b| <= z sigma_b (no drift detectable), or if the drift
+    over the window, |b| (t_max - t_min), is within ``tolerance`` (a drift detectable but
+    smaller than what the caller can resolve otherwise, e.g. the run-to-run spread), else
+    'transient'.  A window shorter than ~50 tau_int underestimates tau_int and so calls some
+    steady series transient."""
     t = np.asarray(t, dtype=float)
     x = np.asarray(x, dtype=float)
     ok = np.isfinite(t) & np.isfinite(x)
@@ -205,8 +208,9 @@ def steadiness(t, x, z: float = 3.0) -> Steadiness:
     s2 = float(res @ res) / (n - 2)
     sigma_b = math.sqrt(s2 * g / float(tc @ tc))
     sem = math.sqrt(s2 * g / n)
-    verdict = "steady" if abs(b) <= z * sigma_b else "transient"
-    return Steadiness(b, sigma_b, b * float(np.ptp(t)), float(x.mean()), sem, tau, n, z, verdict)
+    drift = b * float(np.ptp(t))
+    verdict = "steady" if abs(b) <= z * sigma_b or abs(drift) <= tolerance else "transient"
+    return Steadiness(b, sigma_b, drift, float(x.mean()), sem, tau, n, z, verdict)
 
 
 # -- binned means and densities -----------------------------------------------------------------

@@ -199,14 +199,23 @@ def window_statistics(values, name: str) -> dict:
     return out
 
 
-def angle_steadiness(t, theta) -> dict:
-    """The steadiness test of the angle over the window (:func:`pylib.core.stats.steadiness`)."""
+#: deg: a drift of the angle over the averaging window below this is called steady even if
+#: detectable (the run-to-run spread of tube angles from round-off, docs/tube.md)
+DRIFT_TOLERANCE = 1.0
+
+
+def angle_steadiness(t, theta, tolerance: float = DRIFT_TOLERANCE) -> dict:
+    """The steadiness test of the angle over the window (:func:`pylib.core.stats.steadiness`):
+    ``steady`` with the drift ``tolerance`` (deg), ``steady_strict`` without it, and
+    ``theta_sys`` = |drift| / 2, the systematic error a remaining drift puts on the mean."""
     try:
-        st = stats.steadiness(t, theta)
+        st = stats.steadiness(t, theta, tolerance=tolerance)
+        strict = stats.steadiness(t, theta).verdict
     except ValueError as err:
         return {"steady": "unknown", "steady_note": str(err)}
-    return {"steady": st.verdict, "theta_slope": st.slope, "theta_slope_err": st.sigma_slope,
-            "theta_drift": st.drift, "theta_tau_frames": st.tau_int}
+    return {"steady": st.verdict, "steady_strict": strict, "drift_tolerance": tolerance,
+            "theta_slope": st.slope, "theta_slope_err": st.sigma_slope,
+            "theta_drift": st.drift, "theta_sys": 0.5 * abs(st.drift), "theta_tau_frames": st.tau_int}
 
 
 def mean_contact_line_speed(t, h, eta, gamma) -> dict:
@@ -246,7 +255,8 @@ class TubeMeniscus(DumpAnalysis):
     optional_columns = ("c_rho",)
 
     def __init__(self, dump, theta_s=None, window: int = 5, smoothing: float = 1.5, poly_deg: int = 2,
-                 link: float = 1.5, t_start=None, meta=None, theta_s_from=None, **kwargs):
+                 link: float = 1.5, t_start=None, meta=None, theta_s_from=None,
+                 drift_tolerance: float = DRIFT_TOLERANCE, **kwargs):
         super().__init__(dump, meta=meta, **kwargs)
         self.x_left = self.meta_value("x_wall_left", kind=float)
         self.x_right = self.meta_value("x_wall_right", kind=float)
@@ -259,6 +269,7 @@ class TubeMeniscus(DumpAnalysis):
             theta_s = self.theta_s_source["theta_mean"]
         self.theta_s, self.window, self.smoothing = theta_s, window, smoothing
         self.poly_deg, self.link, self.t_start = poly_deg, link, t_start
+        self.drift_tolerance = drift_tolerance
 
     @classmethod
     def add_arguments(cls, p):
@@ -268,6 +279,9 @@ class TubeMeniscus(DumpAnalysis):
         p.add_argument("--theta-s-from", metavar="SLOW_RUN_DIR",
                        help="take the quasi-static angle from a very slow run")
         p.add_argument("--window", type=int, default=5, help="frames of the v_t smoothing")
+        p.add_argument("--drift-tolerance", type=float, default=DRIFT_TOLERANCE,
+                       help="deg: a drift of the angle over the window below this counts as steady "
+                            "(default %(default)s, the run-to-run spread)")
 
     def _prepare(self):
         self._rows = {k: [] for k in _KEYS}
@@ -299,7 +313,7 @@ class TubeMeniscus(DumpAnalysis):
              "n_poly_fallback": int((r.method[sel] == "poly").sum())}
         for k in ("theta_left", "theta_right", "theta_mean", "v_t", "Ca", "noise_rms", "noise_median"):
             s.update(window_statistics(r[k][sel], k))
-        s.update(angle_steadiness(r.time[sel], r.theta_mean[sel]))
+        s.update(angle_steadiness(r.time[sel], r.theta_mean[sel], self.drift_tolerance))
         s.update(mean_contact_line_speed(r.time[sel], r.h_cl[sel], eta, gamma))
         dv = r.v_column[sel] - r.v_substrate[sel]
         s["column_minus_substrate"] = float(stats.nanmean(dv))

@@ -14,7 +14,9 @@ run, each analysed by ``python -m pylib tube``), one row:
   of the contact-line height against time: unbiased by stick-slip noise), and
   ``Ca = eta |v_t| / gamma`` with eta, gamma from meta.json (docs/calibration.md);
   ``Ca_U`` the same from the substrate speed;
-- ``cos_diff = |cos theta_d - cos theta_s|`` (Eq. 2.9); the liquid's noise while it moves.
+- ``cos_diff = |cos theta_d - cos theta_s|`` (Eq. 2.9); the liquid's noise while it moves;
+- per eta*, the Cox-Voinov slope 9 ln(L/L_s) of theta_d^3 - theta_s^3 against the signed Ca
+  (:func:`cox_voinov_fits`; ``tube_cox_voinov.png``).
 
 Writes ``tube_table.csv``, ``tube_table.json`` and ``tube_angles_vs_ca.png`` (dynamic
 angle against Ca, advancing and receding, with and without the IVF, the static angle
@@ -30,7 +32,7 @@ import os
 import numpy as np
 
 from .. import io, report
-from ..core.fit import fit_dynamic_angle
+from ..core.fit import fit_cox_voinov, fit_dynamic_angle
 from ..io import read_csv, write_csv, write_json
 from ..measure import analyse
 from ..measure.tube import TubeMeniscus
@@ -69,7 +71,8 @@ def run_row(run_dir: str, t_start, theta_s: float) -> dict:
             "etastar": meta.get("etastar"), "L0": meta.get("L0"), "eta": meta.get("eta"),
             "theta_s": theta_s, "theta_d": theta_d, "theta_d_err": s["theta_mean_err"],
             "theta_d_std": s["theta_mean_std"], "steady": s["steady"],
-            "theta_drift": s.get("theta_drift", float("nan")),
+            "steady_strict": s.get("steady_strict", s["steady"]),
+            "theta_drift": s.get("theta_drift", float("nan")), "theta_d_sys": s.get("theta_sys", float("nan")),
             "v_t": s["v_cl"], "Ca": s["Ca_mean"], "Ca_U": (meta.get("eta") or float("nan")) * meta["U"] / meta["gamma"]
             if meta.get("gamma") else float("nan"),
             "cos_diff": abs(math.cos(math.radians(theta_d)) - math.cos(math.radians(theta_s))),
@@ -91,14 +94,40 @@ def tube_table(root: str, t_start: float = None, out: str = None) -> dict:
     os.makedirs(out, exist_ok=True)
     cols = {k: [r[k] for r in rows] for k in rows[0]}
     fits = group_fits(rows, st["theta_s"])
+    cv = cox_voinov_fits(rows, st["theta_s"])
     files = {"csv": write_csv(os.path.join(out, "tube_table.csv"), cols),
              "json": write_json(os.path.join(out, "tube_table.json"),
-                                {"static": st, "runs": rows, "fits": fits})}
+                                {"static": st, "runs": rows, "fits": fits,
+                                 "cox_voinov": cv})}
     files["plot"] = plot_angles_vs_ca(os.path.join(out, "tube_angles_vs_ca.png"), rows, st)
     files["fit_plot"] = plot_fits(os.path.join(out, "tube_cosdiff_vs_ca.png"), rows, fits)
+    files["cox_voinov_plot"] = plot_cox_voinov(os.path.join(out, "tube_cox_voinov.png"), rows, cv, st["theta_s"])
     files.update(pooled_histograms(out, runs, rows, st["theta_s"]))
     files["time_plot"] = plot_angles_vs_time(os.path.join(out, "tube_angles_vs_time.png"), runs)
     return files
+
+
+def cox_voinov_fits(rows, theta_s: float) -> list:
+    """Per eta* and per direction (and both directions together), the Cox-Voinov slope
+    k = 9 ln(L/L_s) of theta_d^3 - theta_s^3 against the signed Ca (advancing > 0), over
+    the steady runs, weighted by each run's error (blocked standard error and half the drift
+    over its window, in quadrature)."""
+    out = []
+    for eta in sorted({r["etastar"] for r in rows}):
+        for direction in ("advancing", "receding", "both"):
+            g = [r for r in rows if r["etastar"] == eta and r.get("steady") != "transient"
+                 and (direction == "both" or r["direction"] == direction)]
+            if len(g) < 2 or not eta:
+                continue
+            sign = [1.0 if r["direction"] == "advancing" else -1.0 for r in g]
+            err = [math.hypot(r["theta_d_err"], r.get("theta_d_sys") or 0.0) for r in g]
+            try:
+                f = fit_cox_voinov([s_ * r["Ca"] for s_, r in zip(sign, g)], [r["theta_d"] for r in g],
+                                   theta_s, err).as_dict()
+            except ValueError as e:
+                f = {"error": str(e)}
+            out.append(dict(f, etastar=eta, direction=direction, runs=[r["run"] for r in g]))
+    return out
 
 
 def group_fits(rows, theta_s: float) -> list:
@@ -172,6 +201,37 @@ def plot_fits(path: str, rows, fits) -> str:
     ax.set_ylabel("|cos theta_d - cos theta_s|")
     if fits:
         ax.legend(fontsize=7)
+    return plots.save(fig, path)
+
+
+def plot_cox_voinov(path: str, rows, fits, theta_s: float) -> str:
+    """theta_d^3 - theta_s^3 against the signed Ca (advancing > 0), each run with its error
+    (open symbols: transient), and the Cox-Voinov lines k Ca of the 'both' fits."""
+    fig, ax = plots.figure(size=(5.5, 4.2))
+    ts3 = math.radians(theta_s) ** 3
+    etas = sorted({r["etastar"] for r in rows})
+    for r in rows:
+        c = f"C{etas.index(r['etastar'])}"
+        sgn = 1.0 if r["direction"] == "advancing" else -1.0
+        th = math.radians(r["theta_d"])
+        err = 3.0 * th ** 2 * math.radians(math.hypot(r["theta_d_err"], r.get("theta_d_sys") or 0.0))
+        ax.errorbar(sgn * r["Ca"], th ** 3 - ts3, yerr=err, fmt="o", color=c,
+                    mfc="none" if r.get("steady") == "transient" else c,
+                    label=f"eta* = {r['etastar']:g} Pa s")
+    for f in fits:
+        if f["direction"] != "both" or "k" not in f:
+            continue
+        c = f"C{etas.index(f['etastar'])}"
+        ca = np.linspace(-max(r["Ca"] for r in rows), max(r["Ca"] for r in rows), 3)
+        ax.plot(ca, f["k"] * ca, "-", color=c,
+                label=f"9 ln(L/Ls) = {f['k']:.1f} +- {f['k_err']:.1f} (eta* = {f['etastar']:g})")
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.axvline(0.0, color="k", lw=0.5)
+    ax.set_xlabel("Ca (advancing > 0, receding < 0)")
+    ax.set_ylabel("theta_d^3 - theta_s^3 [rad^3]")
+    h, lab = ax.get_legend_handles_labels()
+    seen = dict(zip(lab, h))
+    ax.legend(seen.values(), seen.keys(), fontsize=7)
     return plots.save(fig, path)
 
 
