@@ -39,6 +39,7 @@ CASES = [
     ("sph/tait gaussian, reach 9 L0", "box", "taitgauss", 9.0),
     ("liquid model, hybrid/overlay sph/tait + sph/ipf, reach 9 L0", "box", "capillary", 9.0),
     ("liquid model, sph/capillary (one pass), reach 9 L0", "box", "fused", 9.0),
+    ("liquid model, sph/capillary with delta-SPH 0.1, reach 9 L0", "box", "fuseddelta", 9.0),
     ("tube mix: taitwater (LAMMPS), reach 9 L0", "mix", "taitwater", 9.0),
     ("tube mix: hybrid/overlay tait + ipf + wall + ivf", "mix", "hybrid", 9.0),
     ("tube mix: sph/capillary (one pass)", "mix", "capillary", 9.0),

@@ -15,7 +15,7 @@ def test_benchmark_smoke_writes_its_table(tmp_path):
     subprocess.run([sys.executable, "bench/run.py", "--smoke", "--out", str(tmp_path)], cwd=ROOT,
                    check=True, env=env, capture_output=True, timeout=600)
     rows = list(csv.DictReader(open(tmp_path / "smoke_results.csv")))
-    assert len(rows) == 18                                      # 9 cases x (1, 2 ranks)
+    assert len(rows) == 20                                      # 10 cases x (1, 2 ranks)
     assert {r["ranks"] for r in rows} == {"1", "2"}
     assert {r["scene"] for r in rows} == {"box", "mix"}
     for r in rows:
@@ -26,7 +26,7 @@ def test_benchmark_smoke_writes_its_table(tmp_path):
     assert len({r["atoms"] for r in mix}) == 1 and int(mix[0]["atoms"]) > 400
     base = [r for r in rows if r["model"] == "taitwater"]
     assert all(float(r["time_vs_baseline"]) == 1.0 for r in base)
-    assert (tmp_path / "smoke_results.md").read_text().count("\n| ") >= 18
+    assert (tmp_path / "smoke_results.md").read_text().count("\n| ") >= 20
 
 
 def test_accuracy_smoke_writes_its_table(tmp_path):
