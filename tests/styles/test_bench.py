@@ -2,9 +2,12 @@
 write their tables.  Timings are not asserted (the machine is noisy; bench/ reports
 ratios measured side by side); the tables' physics columns are."""
 import csv
+import os
 import math
 import subprocess
 import sys
+
+import pytest
 
 from lmp_run import MPI_ENV, ROOT
 
@@ -40,3 +43,13 @@ def test_accuracy_smoke_writes_its_table(tmp_path):
     assert all(abs(float(r["rho_bulk"]) / 1000.0 - 1) < 0.05 for r in rows)
     assert float(rows[0]["gamma_rel_error"]) == 0.0
     assert (tmp_path / "pareto.png").stat().st_size > 0
+
+
+def test_tube_accuracy_counts_cpu_time_not_wall_time(tmp_path):
+    """bench/accuracy_tube.py charges each run its loop time x CPU share x ranks."""
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import accuracy_tube
+    log = tmp_path / "log.lammps"
+    log.write_text("Loop time of 10.0 on 1 procs for 5 steps with 9 atoms\n\n50.0% CPU use with 1 MPI tasks x no OpenMP threads\n"
+                   "Loop time of 4.0 on 2 procs for 5 steps with 9 atoms\n\n100.0% CPU use with 2 MPI tasks x no OpenMP threads\n")
+    assert accuracy_tube.cpu_seconds(str(log)) == pytest.approx(5.0 + 8.0)
