@@ -19,6 +19,7 @@
 
 #include "capsph_api.h"
 #include "capsph_model.h"
+#include "capsph_pair_loop.h"
 #include "capsph_util.h"
 
 #include "atom.h"
@@ -162,38 +163,20 @@ void PairCapsphIVF::compute(int eflag, int vflag)
   double **sref = table.p(p_sref);
   if (any_smooth) weight_sums();
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const int jtype = type[j];
-      if (rsq > cutsq[itype][jtype]) continue;    // Eq. 3.30: r <= L0 (or the smooth reach)
-      double g = gamma[itype][jtype];
-      if (smooth[itype][jtype] > 0.0) {
-        const double w = ivf_smooth_shape(sqrt(rsq) / (smooth[itype][jtype] * L0[itype][jtype]));
-        g *= ivf_contact_share(w, fluid->fluid_solid(itype) ? wsum[j] : wsum[i], sref[itype][jtype]);
-      }
-      double fx, fy, fz;
-      ivf_force(g, v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2], delx, dely, delz, rsq,
-                tang[itype][jtype] != 0.0, fx, fy, fz);
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-      }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+  // Eq. 3.30: r <= L0 (or the smooth reach): the cutoff is inclusive
+  CapsphLoop::for_each_pair<true>(list, x, type, cutsq, [&](int i, int j, int itype, int jtype, double delx,
+                                                            double dely, double delz, double rsq) {
+    double g = gamma[itype][jtype];
+    if (smooth[itype][jtype] > 0.0) {
+      const double w = ivf_smooth_shape(sqrt(rsq) / (smooth[itype][jtype] * L0[itype][jtype]));
+      g *= ivf_contact_share(w, fluid->fluid_solid(itype) ? wsum[j] : wsum[i], sref[itype][jtype]);
     }
-  }
+    double fx, fy, fz;
+    ivf_force(g, v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2], delx, dely, delz, rsq,
+              tang[itype][jtype] != 0.0, fx, fy, fz);
+    CapsphLoop::add_pair_force(f, i, j, nlocal, newton_pair, fx, fy, fz);
+    if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+  });
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -212,22 +195,13 @@ void PairCapsphIVF::weight_sums()
     memory->create(wsum, nmax, "pair:ivf_wsum");
   }
   for (int i = 0; i < nall; i++) wsum[i] = 0.0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int itype = type[i];
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      if (smooth[itype][jtype] <= 0.0) continue;
-      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      if (rsq > cutsq[itype][jtype]) continue;
-      const double w = ivf_smooth_shape(sqrt(rsq) / (smooth[itype][jtype] * L0[itype][jtype]));
-      if (!fluid->fluid_solid(itype)) wsum[i] += w;    // the liquid side of the pair
-      else if (newton_pair || j < nlocal) wsum[j] += w;
-    }
-  }
+  CapsphLoop::for_each_pair<true>(list, x, type, cutsq, [&](int i, int j, int itype, int jtype, double,
+                                                            double, double, double rsq) {
+    if (smooth[itype][jtype] <= 0.0) return;
+    const double w = ivf_smooth_shape(sqrt(rsq) / (smooth[itype][jtype] * L0[itype][jtype]));
+    if (!fluid->fluid_solid(itype)) wsum[i] += w;    // the liquid side of the pair
+    else if (newton_pair || j < nlocal) wsum[j] += w;
+  });
   if (newton_pair) CapsphAPI::reverse_comm_pair(this, comm);
   CapsphAPI::forward_comm_pair(this, comm);
 }

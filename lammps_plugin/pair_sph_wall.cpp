@@ -17,6 +17,7 @@
 
 #include "capsph_api.h"
 #include "capsph_model.h"
+#include "capsph_pair_loop.h"
 #include "capsph_util.h"
 
 #include "atom.h"
@@ -124,32 +125,13 @@ void PairCapsphWall::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const int jtype = type[j];
-      if (rsq >= cutsq[itype][jtype]) continue;
-      double fpair;
-      const double evdwl = energy_force(itype, jtype, rsq, fpair, eflag_either);
-      f[i][0] += delx * fpair;
-      f[i][1] += dely * fpair;
-      f[i][2] += delz * fpair;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= delx * fpair;
-        f[j][1] -= dely * fpair;
-        f[j][2] -= delz * fpair;
-      }
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
-    }
-  }
+  CapsphLoop::for_each_pair(list, x, type, cutsq, [&](int i, int j, int itype, int jtype, double delx,
+                                                      double dely, double delz, double rsq) {
+    double fpair;
+    const double evdwl = energy_force(itype, jtype, rsq, fpair, eflag_either);
+    CapsphLoop::add_pair_force(f, i, j, nlocal, newton_pair, delx * fpair, dely * fpair, delz * fpair);
+    if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+  });
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
