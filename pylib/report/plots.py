@@ -23,6 +23,13 @@ def figure(ncols: int = 1, nrows: int = 1, size=(5.0, 4.0)):
     return fig, axes if len(axes) > 1 else axes[0]
 
 
+def unique_legend(ax, fontsize: float = 7):
+    """A legend with each label once (plots that draw one point per run repeat labels)."""
+    h, lab = ax.get_legend_handles_labels()
+    seen = dict(zip(lab, h))
+    ax.legend(seen.values(), seen.keys(), fontsize=fontsize)
+
+
 def save(fig, path: str) -> str:
     """Write ``fig`` to ``path`` (PNG) and close it."""
     fig.tight_layout()

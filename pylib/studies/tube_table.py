@@ -229,9 +229,7 @@ def plot_cox_voinov(path: str, rows, fits, theta_s: float) -> str:
     ax.axvline(0.0, color="k", lw=0.5)
     ax.set_xlabel("Ca (advancing > 0, receding < 0)")
     ax.set_ylabel("theta_d^3 - theta_s^3 [rad^3]")
-    h, lab = ax.get_legend_handles_labels()
-    seen = dict(zip(lab, h))
-    ax.legend(seen.values(), seen.keys(), fontsize=7)
+    plots.unique_legend(ax)
     return plots.save(fig, path)
 
 
@@ -248,9 +246,7 @@ def plot_angles_vs_ca(path: str, rows, static) -> str:
     ax.set_xscale("log")
     ax.set_xlabel("Ca = eta v_t / gamma")
     ax.set_ylabel("dynamic contact angle [deg]")
-    h, lab = ax.get_legend_handles_labels()
-    seen = dict(zip(lab, h))
-    ax.legend(seen.values(), seen.keys(), fontsize=7)
+    plots.unique_legend(ax)
     return plots.save(fig, path)
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import config
-from lmp_run import LammpsError, read_dump_last, run_lmp, thermo_table
+from lmp_run import DECK_2D, LammpsError, read_dump_last, run_lmp, thermo_table
 
 L0 = 2.5e-5
 SCENE = """
@@ -122,12 +122,7 @@ def test_ipf_cutoff_below_the_spacing_warns():
     assert any("IPF cutoff" in l and "not larger than the particle spacing" in l for l in w)
 
 
-SINGLE_IPF = """
-include inputs/include/setup/plugin.lmp
-units si
-dimension 2
-atom_style sph
-boundary p p p
+SINGLE_IPF = DECK_2D + """boundary p p p
 region box block 0 5e-4 0 5e-4 -1.25e-5 1.25e-5 units box
 create_box 1 box
 lattice sq 2.5e-5 origin 0.5 0.5 0.0
@@ -171,12 +166,7 @@ def test_dtlimit_h_must_be_the_fluid_h():
 
 # ---------------------------------------------------------------- exact continuation
 
-CONTINUE = """
-include inputs/include/setup/plugin.lmp
-units si
-dimension 2
-atom_style sph
-atom_modify map array
+CONTINUE = DECK_2D + """atom_modify map array
 boundary p f p
 newton on
 comm_modify vel yes

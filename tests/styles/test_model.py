@@ -3,16 +3,11 @@ and the energy/momentum facts the composition must respect."""
 import numpy as np
 import pytest
 
-from lmp_run import read_dump_last, run_lmp, thermo_table
+from lmp_run import DECK_2D, read_dump_last, run_lmp, thermo_table
 
 PATCH = "tests/decks/patch.lmp"
 
-PAIR2 = """
-include inputs/include/setup/plugin.lmp
-units si
-dimension 2
-atom_style sph
-boundary f f p
+PAIR2 = DECK_2D + """boundary f f p
 region box block -1e-3 1e-3 -1e-3 1e-3 -1e-5 1e-5 units box
 create_box 1 box
 create_atoms 1 single 0.0 0.0 0.0 units box

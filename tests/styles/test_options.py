@@ -10,7 +10,7 @@ import pytest
 
 import config
 import reference_model as ref
-from lmp_run import read_dump_last, run_lmp, thermo_table
+from lmp_run import DECK_2D, read_dump_last, run_lmp, thermo_table
 
 L0, H, M = config.L0, config.H, config.M
 RHO0, C, ALPHA = 1000.0, 10.0, 0.5
@@ -19,11 +19,7 @@ DECK = os.path.join(os.path.dirname(os.path.dirname(__file__)), "decks", "styles
 
 @pytest.fixture(scope="module")
 def configuration(tmp_path_factory):
-    d = tmp_path_factory.mktemp("options")
-    x, v, rho, types = config.make()
-    data = d / "config.data"
-    config.write_data(data, x, v, rho, types)
-    return d, data, (x, v, rho, types)
+    return config.configuration_files(tmp_path_factory, "options")
 
 
 def run_styles(d, data, tag, pair_style, coeffs):
@@ -152,12 +148,7 @@ def test_smooth_ivf_matches_its_formula(configuration, style, tangential):
     np.testing.assert_allclose(dump["fy"], F[:, 1], rtol=0, atol=1e-10 * scale)
 
 
-LATTICE = """
-include inputs/include/setup/plugin.lmp
-units si
-dimension 2
-atom_style sph
-boundary p f p
+LATTICE = DECK_2D + """boundary p f p
 {geometry}
 set group all sph/rho 1000.0
 velocity liquid set 0.1 0.0 0.0 units box
@@ -201,12 +192,7 @@ def test_ivf_on_the_ideal_lattice_is_one_contact_per_column(opt, f):
 
 # ---------------------------------------------------------------- floor reset
 
-FLOOR = """
-include inputs/include/setup/plugin.lmp
-units si
-dimension 2
-atom_style sph
-atom_modify map array
+FLOOR = DECK_2D + """atom_modify map array
 boundary p p p
 region box block 0 4e-4 0 4e-4 -1.25e-5 1.25e-5 units box
 create_box 1 box

@@ -4,14 +4,9 @@ and its B = c^2 rho0 / 7 as the global vector the meta.json takes."""
 import numpy as np
 import pytest
 
-from lmp_run import read_dump_last, run_lmp, thermo_table
+from lmp_run import DECK_2D, read_dump_last, run_lmp, thermo_table
 
-DECK = """
-include inputs/include/setup/plugin.lmp
-units si
-dimension 2
-atom_style sph
-boundary p p p
+DECK = DECK_2D + """boundary p p p
 region box block 0 4e-4 0 4e-4 -1.25e-5 1.25e-5 units box
 create_box 1 box
 lattice sq 2.5e-5 origin 0.5 0.5 0.0

@@ -85,11 +85,7 @@ def reference(name, x, v, rho, types):
 
 @pytest.fixture(scope="module")
 def configuration(tmp_path_factory):
-    d = tmp_path_factory.mktemp("styles")
-    x, v, rho, types = config.make()
-    data = d / "config.data"
-    config.write_data(data, x, v, rho, types)
-    return d, data, (x, v, rho, types)
+    return config.configuration_files(tmp_path_factory, "styles")
 
 
 def run_style(d, data, name, newton="on", nprocs=1, stage="direct"):

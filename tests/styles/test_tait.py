@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from lmp_run import LammpsError, read_dump_last, run_lmp, thermo_table
+from lmp_run import DECK_2D, LammpsError, read_dump_last, run_lmp, thermo_table
 
 SHEAR = "inputs/shear_wave.in"
 
@@ -41,12 +41,7 @@ def test_shear_wave_decays_exponentially_with_viscosity_proportional_to_alpha_c(
     assert np.abs(px1).max() < 1e-15
 
 
-NOISE_BOX = """
-include inputs/include/setup/plugin.lmp
-units si
-dimension 2
-atom_style sph
-boundary p p p
+NOISE_BOX = DECK_2D + """boundary p p p
 comm_modify vel yes
 region box block 0 8e-4 0 8e-4 -0.5e-5 0.5e-5 units box
 create_box 1 box

@@ -58,3 +58,13 @@ group liquid type 1
 group solid type 2
 mass * {1000.0 * L0 * L0}
 """
+
+
+def configuration_files(tmp_path_factory, name: str):
+    """A module's configuration: a fresh folder, the configuration of :func:`make` and its
+    data file there; returns (folder, data file, (x, v, rho, types))."""
+    d = tmp_path_factory.mktemp(name)
+    x, v, rho, types = make()
+    data = d / "config.data"
+    write_data(data, x, v, rho, types)
+    return d, data, (x, v, rho, types)

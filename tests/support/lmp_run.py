@@ -4,6 +4,14 @@ import subprocess
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))   # tests/support/ -> repo
 PLUGIN = os.path.join(ROOT, "build", "capsph.so")
+#: the opening of every small test deck: the plugin, SI units, 2D, atom_style sph (the deck
+#: goes on with its boundary line)
+DECK_2D = """include inputs/include/setup/plugin.lmp
+units si
+dimension 2
+atom_style sph
+"""
+
 MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
            "OMPI_MCA_rmaps_base_oversubscribe": "1"}
 
