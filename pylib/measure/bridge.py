@@ -240,7 +240,9 @@ class BridgeRupture(DumpAnalysis):
         yc, width = row_widths(b, y_bot, y_top, L0, L0)
         narrowest = width == width.min()                  # several rows may tie on a lattice
         g["neck_radius"], g["neck_y"] = 0.5 * float(width.min()), float(yc[narrowest].mean())
-        g["a_bottom"], g["a_top"] = 0.5 * float(width[0]), 0.5 * float(width[-1])
+        # the contact half-widths: the wider of the two rows next to each substrate (the row
+        # at the surface itself is partly empty, the liquid standing off the lattice)
+        g["a_bottom"], g["a_top"] = 0.5 * float(width[:2].max()), 0.5 * float(width[-2:].max())
         m = side_menisci(b, y_bot, y_top, L0, self.skip_layers)
         curv = float(nanmean([1.0 / m["R_m_left"], 1.0 / m["R_m_right"]]))
         g["R_m"] = 1.0 / curv if curv else float("inf")
