@@ -14,14 +14,16 @@ from .base import DumpAnalysis, Measurement
 from .bridge import BridgeRupture
 from .channel import ChannelProfile
 from .droplet import DropletProfile
+from .oscillation import DropOscillation
 from .poiseuille import PoiseuilleViscosity
+from .rise import CapillaryRise
 from .sessile import SessileContactAngle
 from .slab import SlabTension
 from .tube import TubeMeniscus
 
 MEASUREMENTS = {cls.scene: cls for cls in (
     DropletProfile, PoiseuilleViscosity, ChannelProfile, SessileContactAngle, SlabTension,
-    TubeMeniscus, BridgeRupture)}
+    TubeMeniscus, BridgeRupture, DropOscillation, CapillaryRise)}
 
 
 def measurement(scene: str):
@@ -42,4 +44,4 @@ def analyse(scene: str, run_dir: str, *, dump: str | None = None, start=None, st
 
 __all__ = ["MEASUREMENTS", "Measurement", "DumpAnalysis", "analyse", "measurement",
            "BridgeRupture", "ChannelProfile", "DropletProfile", "PoiseuilleViscosity",
-           "SessileContactAngle", "SlabTension", "TubeMeniscus"]
+           "SessileContactAngle", "SlabTension", "TubeMeniscus", "DropOscillation", "CapillaryRise"]

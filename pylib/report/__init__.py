@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 
 from ..io import write_json
-from . import bridge, droplet, flow, sessile, slab, tube
+from . import bridge, droplet, flow, oscillation, rise, sessile, slab, tube
 
 #: scene -> (write(analysis, outdir) -> files, summary_line(analysis) -> str)
 REPORTS = {
@@ -21,6 +21,8 @@ REPORTS = {
     "slab": (slab.write, slab.summary_line),
     "tube": (tube.write, tube.summary_line),
     "bridge": (bridge.write, bridge.summary_line),
+    "oscillation": (oscillation.write, oscillation.summary_line),
+    "rise": (rise.write, rise.summary_line),
 }
 
 
