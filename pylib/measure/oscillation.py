@@ -28,7 +28,8 @@ the exact linear normal mode (``omega_theory``, ``beta_theory``), Rayleigh's inv
 ``omega0`` and Lamb's weak damping ``beta_weak`` = 2 n (n - 1) nu / R^2; and the same fit
 applied to the linear theory's response to the deck's kick (meta ``V0``) over the same
 window (``omega_theory_kick``, ``beta_theory_kick``: within 0.1% and 1% of the mode, the
-vortical transient being gone within a millisecond).  ``gamma_implied``
+vortical transient being gone within a millisecond).  ``eta_implied`` is the
+viscosity for which the exact mode (at meta ``gamma``) decays at the measured beta; ``gamma_implied``
 is the surface tension for which the exact mode has the measured frequency (at the same
 eta), ``gamma_implied_inviscid`` = rho R^3 (omega^2 + beta^2) / (n (n^2 - 1)).
 """
@@ -214,6 +215,16 @@ class DropOscillation(DumpAnalysis):
                            a0_theory_kick=kick.a0)
             except ValueError:
                 pass
+
+        def beta_at(mu):
+            return theory.drop_mode(n, self.gamma, rho, R, mu / rho)["beta"]
+        try:        # the viscosity for which the exact mode decays at the measured rate
+            e = optimize.brentq(lambda mu: beta_at(mu) - fit.beta, 0.1 * self.eta, 3 * self.eta, xtol=1e-9)
+            de = 1e-4 * e
+            out["eta_implied"] = e
+            out["sigma_eta_implied"] = fit.sigma_beta / ((beta_at(e + de) - beta_at(e - de)) / (2 * de))
+        except ValueError:
+            out["eta_implied"] = None
 
         def omega_at(g):
             return theory.drop_mode(n, g, rho, R, nu)["omega"]
