@@ -55,20 +55,23 @@ def add_run_arguments(s, scene: str) -> None:
 
 def run_measurement(args) -> int:
     """Measure, write the files, print the summary; 2 for a known error or no convergence."""
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", io.DumpWarning)
-        try:
+    caught = []
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", io.DumpWarning)
             analysis = args.measurement.from_args(args).run(args.start, args.stop, args.step,
                                                             verbose=not args.quiet)
             files = report.write(analysis, args.out)
-        except ERRORS as exc:
-            return fail(exc)
-        finally:
-            for w in caught:
-                if issubclass(w.category, io.DumpWarning):
-                    print(f"warning: {w.message}", file=sys.stderr)
-                else:
-                    warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    except ERRORS as exc:
+        return fail(exc)
+    finally:
+        # re-emitted outside the recording block: inside it, each warning re-emitted would be
+        # recorded again, and the loop over the records would never end
+        for w in caught:
+            if issubclass(w.category, io.DumpWarning):
+                print(f"warning: {w.message}", file=sys.stderr)
+            else:
+                warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     print(report.summary_line(analysis))
     print(f"wrote {len(files)} files to {os.path.dirname(next(iter(files.values())))}")
     problem = analysis.not_converged()

@@ -367,6 +367,7 @@ class CapillaryRise(DumpAnalysis):
             m = -lin.slope * self.eta / (s["rho"] * self.g)
             out["mobility_measured"] = m
             out["mobility_measured_err"] = lin.sigma_slope * self.eta / (s["rho"] * self.g)
+            out["mobility_noslip"] = theory.slot_mobility(self.w)
             out["mobility_ratio_noslip"] = m / theory.slot_mobility(self.w)
             if "mobility_slip" in s:
                 out["mobility_ratio_slip"] = m / s["mobility_slip"]
