@@ -36,3 +36,21 @@ def test_module_entry_point_prints_the_summary(tmp_path):
     helptext = subprocess.run([sys.executable, "-m", "pylib", "--help"], capture_output=True,
                               text=True, cwd=ROOT).stdout
     assert all(s in helptext for s in ("droplet", "poiseuille", "channel", "sessile", "tube", "bridge"))
+
+
+def test_a_measurements_runtime_warning_is_passed_on_and_the_command_ends(tmp_path, monkeypatch):
+    """A warning other than a DumpWarning raised inside the measurement is re-emitted once, and
+    the sub-command returns (re-emitting it inside the recording block looped for ever)."""
+    import warnings
+    from pylib.measure import droplet
+
+    original = droplet.DropletProfile._conclude
+
+    def noisy(self):
+        warnings.warn("a numerical warning from the analysis", RuntimeWarning)
+        return original(self)
+    monkeypatch.setattr(droplet.DropletProfile, "_conclude", noisy)
+    run = make_droplet_run(tmp_path)
+    with pytest.warns(RuntimeWarning, match="numerical warning") as record:
+        assert cli.main(["droplet", str(run), "--quiet"]) == 0
+    assert sum("numerical warning" in str(w.message) for w in record) == 1
