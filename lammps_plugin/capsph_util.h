@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 #include <mpi.h>
 #include <string>
 
@@ -55,6 +56,18 @@ inline void read_values(FILE *fp, int *x, int n, int me, MPI_Comm world, LAMMPS_
 {
   if (me == 0) LAMMPS_NS::utils::sfread(FLERR, x, sizeof(int), n, fp, nullptr, error);
   MPI_Bcast(x, n, MPI_INT, 0, world);
+}
+
+// a restart record of named settings, in the order listed: write_settings(fp, {a, b}) and
+// read_settings(fp, {&a, &b}, ...) (rank 0 reads, every rank gets the values)
+inline void write_settings(FILE *fp, std::initializer_list<double> values)
+{
+  for (double v : values) write_values(fp, &v, 1);
+}
+inline void read_settings(FILE *fp, std::initializer_list<double *> targets, int me, MPI_Comm world,
+                          LAMMPS_NS::Error *error)
+{
+  for (double *t : targets) read_values(fp, t, 1, me, world, error);
 }
 
 }    // namespace CapsphUtil

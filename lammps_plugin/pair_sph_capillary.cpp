@@ -288,18 +288,12 @@ double PairCapsphCapillary::ivf_L0(int i, int j) const
 
 void PairCapsphCapillary::write_restart_extra(FILE *fp)
 {
-  const double s[4] = {ipf_C, ipf_D, ipf_h1f, ipf_h2f};
-  CapsphUtil::write_values(fp, s, 4);
+  CapsphUtil::write_settings(fp, {ipf_C, ipf_D, ipf_h1f, ipf_h2f});
 }
 
 void PairCapsphCapillary::read_restart_extra(FILE *fp)
 {
-  double s[4];
-  CapsphUtil::read_values(fp, s, 4, comm->me, world, error);
-  ipf_C = s[0];
-  ipf_D = s[1];
-  ipf_h1f = s[2];
-  ipf_h2f = s[3];
+  CapsphUtil::read_settings(fp, {&ipf_C, &ipf_D, &ipf_h1f, &ipf_h2f}, comm->me, world, error);
 }
 
 std::string PairCapsphCapillary::data_row(int i, int j) const

@@ -218,19 +218,12 @@ void *PairCapsphIPF::extract(const char *str, int &dim)
 
 void PairCapsphIPF::write_restart_settings(FILE *fp)
 {
-  const double s[5] = {h, C, D, h1f, h2f};
-  CapsphUtil::write_values(fp, s, 5);
+  CapsphUtil::write_settings(fp, {h, C, D, h1f, h2f});
 }
 
 void PairCapsphIPF::read_restart_settings(FILE *fp)
 {
-  double s[5];
-  CapsphUtil::read_values(fp, s, 5, comm->me, world, error);
-  h = s[0];
-  C = s[1];
-  D = s[2];
-  h1f = s[3];
-  h2f = s[4];
+  CapsphUtil::read_settings(fp, {&h, &C, &D, &h1f, &h2f}, comm->me, world, error);
   cut_global = 2.0 * h * (C != 0.0 ? MAX(h1f, h2f) : h2f);
 }
 

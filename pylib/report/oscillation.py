@@ -40,9 +40,7 @@ def write(a, outdir: str) -> dict:
         bx.plot(t, (res.a - res.a_fit) / R, ".", ms=3, label="surface - fit")
     bx.plot(t, res.a_perp / R, "-", lw=0.8, label="perpendicular component")
     bx.plot(t, res.amp_4 / R, "-", lw=0.8, label="|mode 4|")
-    bx.set_xlabel("t [ms]")
-    bx.set_ylabel("/ R")
-    bx.legend(fontsize=7)
+    plots.labels(bx, "t [ms]", "/ R", legend=7)
     files["png"] = plots.save(fig, f"{outdir}/oscillation.png")
     return files
 

@@ -23,6 +23,14 @@ def figure(ncols: int = 1, nrows: int = 1, size=(5.0, 4.0)):
     return fig, axes if len(axes) > 1 else axes[0]
 
 
+def labels(ax, xlabel: str, ylabel: str, legend: float = 0):
+    """Axis labels, and a legend of that font size if ``legend`` > 0."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if legend:
+        ax.legend(fontsize=legend)
+
+
 def unique_legend(ax, fontsize: float = 7):
     """A legend with each label once (plots that draw one point per run repeat labels)."""
     h, lab = ax.get_legend_handles_labels()

@@ -58,9 +58,7 @@ def write(a, outdir: str) -> dict:
             label=f"parabola, slip b = {s.get('slip_b', np.nan) * 1e6:.0f} um")
     for xw in (a.x_l, a.x_r):
         dx.axvline((xw - 0.5 * (a.x_l + a.x_r)) * plots.MM, color="0.3", lw=0.8)
-    dx.set_xlabel("x [mm]")
-    dx.set_ylabel("v_y / U")
-    dx.legend(fontsize=6)
+    plots.labels(dx, "x [mm]", "v_y / U", legend=6)
     files["png"] = plots.save(fig, f"{outdir}/rise.png")
     return files
 

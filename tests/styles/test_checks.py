@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import config
-from lmp_run import DECK_2D, LammpsError, read_dump_last, run_lmp, thermo_table
+from lmp_run import DECK_2D, LammpsError, periodic_liquid_box, read_dump_last, run_lmp, thermo_table
 
 L0 = 2.5e-5
 SCENE = """
@@ -122,13 +122,7 @@ def test_ipf_cutoff_below_the_spacing_warns():
     assert any("IPF cutoff" in l and "not larger than the particle spacing" in l for l in w)
 
 
-SINGLE_IPF = DECK_2D + """boundary p p p
-region box block 0 5e-4 0 5e-4 -1.25e-5 1.25e-5 units box
-create_box 1 box
-lattice sq 2.5e-5 origin 0.5 0.5 0.0
-create_atoms 1 box
-mass 1 6.25e-7
-pair_style sph/ipf 7.5e-5 h2 0.1
+SINGLE_IPF = DECK_2D + periodic_liquid_box(5e-4) + """pair_style sph/ipf 7.5e-5 h2 0.1
 pair_coeff 1 1 5.42e-4
 neighbor 7.5e-6 bin
 run 0

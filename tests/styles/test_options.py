@@ -10,7 +10,7 @@ import pytest
 
 import config
 import reference_model as ref
-from lmp_run import DECK_2D, read_dump_last, run_lmp, thermo_table
+from lmp_run import DECK_2D, periodic_liquid_box, read_dump_last, run_lmp, thermo_table
 
 L0, H, M = config.L0, config.H, config.M
 RHO0, C, ALPHA = 1000.0, 10.0, 0.5
@@ -192,14 +192,7 @@ def test_ivf_on_the_ideal_lattice_is_one_contact_per_column(opt, f):
 
 # ---------------------------------------------------------------- floor reset
 
-FLOOR = DECK_2D + """atom_modify map array
-boundary p p p
-region box block 0 4e-4 0 4e-4 -1.25e-5 1.25e-5 units box
-create_box 1 box
-lattice sq 2.5e-5 origin 0.5 0.5 0.0
-create_atoms 1 box
-mass 1 6.25e-7
-set group all sph/rho 1000.0
+FLOOR = DECK_2D + "atom_modify map array\n" + periodic_liquid_box(4e-4) + """set group all sph/rho 1000.0
 variable r atom 1000.0-20.0*(x<2e-4)
 set group all sph/rho v_r
 pair_style sph/tait wendland2 7.5e-5 floor {floor}

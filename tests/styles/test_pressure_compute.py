@@ -4,15 +4,9 @@ and its B = c^2 rho0 / 7 as the global vector the meta.json takes."""
 import numpy as np
 import pytest
 
-from lmp_run import DECK_2D, read_dump_last, run_lmp, thermo_table
+from lmp_run import DECK_2D, periodic_liquid_box, read_dump_last, run_lmp, thermo_table
 
-DECK = DECK_2D + """boundary p p p
-region box block 0 4e-4 0 4e-4 -1.25e-5 1.25e-5 units box
-create_box 1 box
-lattice sq 2.5e-5 origin 0.5 0.5 0.0
-create_atoms 1 box
-mass 1 6.25e-7
-variable r atom 990.0+0.05*x/2.5e-5*20.0
+DECK = DECK_2D + periodic_liquid_box(4e-4) + """variable r atom 990.0+0.05*x/2.5e-5*20.0
 set group all sph/rho v_r
 pair_style sph/tait wendland2 7.5e-5 floor {floor}
 pair_coeff 1 1 1000.0 10.0 0.1

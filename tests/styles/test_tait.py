@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from lmp_run import DECK_2D, LammpsError, read_dump_last, run_lmp, thermo_table
+from lmp_run import DECK_2D, LammpsError, periodic_liquid_box, read_dump_last, run_lmp, thermo_table
 
 SHEAR = "inputs/shear_wave.in"
 
@@ -41,13 +41,7 @@ def test_shear_wave_decays_exponentially_with_viscosity_proportional_to_alpha_c(
     assert np.abs(px1).max() < 1e-15
 
 
-NOISE_BOX = DECK_2D + """boundary p p p
-comm_modify vel yes
-region box block 0 8e-4 0 8e-4 -0.5e-5 0.5e-5 units box
-create_box 1 box
-lattice sq 2.5e-5 origin 0.5 0.5 0
-create_atoms 1 box
-mass 1 6.25e-7
+NOISE_BOX = DECK_2D + periodic_liquid_box(8e-4, half_z=0.5e-5) + """comm_modify vel yes
 set group all sph/rho 1000.0
 pair_style sph/tait wendland2 7.5e-5
 pair_coeff 1 1 1000.0 35.0 0.0

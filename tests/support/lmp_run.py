@@ -12,6 +12,15 @@ dimension 2
 atom_style sph
 """
 
+
+
+def periodic_liquid_box(side: float, half_z: float = 1.25e-5) -> str:
+    """The deck lines of a periodic 2D square of liquid (type 1) on the square lattice of
+    L0 = 2.5e-5 m, ``side`` metres wide (after DECK_2D)."""
+    return (f"boundary p p p\nregion box block 0 {side:g} 0 {side:g} {-half_z:g} {half_z:g} units box\n"
+            "create_box 1 box\nlattice sq 2.5e-5 origin 0.5 0.5 0.0\ncreate_atoms 1 box\nmass 1 6.25e-7\n")
+
+
 MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
            "OMPI_MCA_rmaps_base_oversubscribe": "1"}
 
