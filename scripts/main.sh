@@ -5,7 +5,7 @@
 # (eta* = 0.15 Pa s, near no-slip, with the viscous default liquid) and without, two cases
 # at a time, over the full 1.2 mm travel - analyses every case and writes
 # the angle-vs-Ca table and plot to runs/main/ (tube_table.csv, tube_angles_vs_ca.png).
-# ~7 min on 2 cores the first time; a second run skips the finished cases (seconds).
+# ~3.5 min on 2 cores the first time (7 min on a shared machine); a second run skips the finished cases (seconds).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$ROOT/scripts/setup.sh"
