@@ -54,8 +54,10 @@ def test_ipf_single_matches_compute_and_force_is_minus_energy_gradient(tmp_path,
 
 def test_free_patch_conserves_momentum_and_bounds_energy():
     """A liquid-only patch with every liquid term on (SPH + AV + IPF + XSPH), 200 steps:
-    total momentum stays zero to round-off (1e-12 of sum m|v|), and kinetic + IPF energy
-    never rises above its start by more than 1% of |U_IPF| (AV only dissipates)."""
+    total momentum stays zero to round-off (1e-12 of sum m|v|), and the total energy -
+    kinetic + IPF + the EOS's internal energy (Eqs. 3.16, 6.1; tests/decks/patch.lmp) - never
+    rises above its start by more than 1e-5 of |U_IPF| (AV only dissipates; measured: a rise
+    of 1.7e-6 |U_IPF| at most, over 200 and 2000 steps, while the EOS energy swings by 1.5e-2)."""
     out = run_lmp(PATCH, {"wall": 0, "walls": 0, "vx": 0.0, "N": 16, "steps": 200})
     th = thermo_table(out)
     px, py = np.array(th["v_px"]), np.array(th["v_py"])
@@ -63,8 +65,10 @@ def test_free_patch_conserves_momentum_and_bounds_energy():
     mv = np.sqrt(2 * ke.max() * (16 * 16 * 6.25e-7))          # ~ sum m |v|
     assert ke.max() > 0
     assert np.abs(px).max() < 1e-12 * mv and np.abs(py).max() < 1e-12 * mv
-    e = ke + pe
-    assert e.max() - e[0] < 0.01 * abs(pe[0])
+    eint = np.array(th["c_eint"])
+    assert eint.max() > 1e-3 * abs(pe[0])                    # the EOS energy is there and counted
+    e = ke + pe + eint
+    assert e.max() - e[0] < 1e-5 * abs(pe[0])
 
 
 def test_forces_on_solids_are_the_reaction_of_the_liquid():
