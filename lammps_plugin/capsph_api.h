@@ -46,6 +46,30 @@ template <class P> inline void reverse_comm_pair(P *pair, LAMMPS_NS::Comm *comm)
 #endif
 }
 
+// a full neighbour list, rebuilt with the pair list, for a fix
+template <class F> inline void request_fix_full(F *fix, LAMMPS_NS::Neighbor *neighbor, int instance_me)
+{
+#if LAMMPS_VERSION_NUMBER >= 20220324
+  (void) instance_me;
+  neighbor->add_request(fix, LAMMPS_NS::NeighConst::REQ_FULL);
+#else
+  const int irequest = neighbor->request(fix, instance_me);
+  neighbor->requests[irequest]->pair = 0;
+  neighbor->requests[irequest]->fix = 1;
+  neighbor->requests[irequest]->half = 0;
+  neighbor->requests[irequest]->full = 1;
+#endif
+}
+
+template <class F> inline void forward_comm_fix(F *fix, LAMMPS_NS::Comm *comm)
+{
+#if LAMMPS_VERSION_NUMBER >= 20220324
+  comm->forward_comm(fix);
+#else
+  comm->forward_comm_fix(fix);
+#endif
+}
+
 }    // namespace CapsphAPI
 
 #endif

@@ -346,13 +346,82 @@ inline double wall_energy_force(double r, double rsq, double pre, double inv_hw,
 }
 
 /* ======================================================================
+   Contact-line friction (molecular-kinetic theory, Blake & Haynes 1969; not in the thesis:
+   docs/fix_sph_clfriction.md).  Per unit length of contact line the liquid there feels
+   F = -zeta v_cl (v_cl its speed along the solid), so that at steady motion the unbalanced
+   Young force balances it:  gamma (cos theta_s - cos theta_d) = zeta v_cl   (MKT, linear).
+   ====================================================================== */
+
+/* The vapour fraction's volume kernel: the 2D Wendland C2 shape w(s) of the smooth IVF
+   normalised over its reach R,  W(r) = 7 w(r/R) / (pi R^2)  (int_0^1 w(s) s ds = 1/14), so
+   that sum_j V_j W_ij = 1 inside the liquid and phi_i = 1 - sum_j V_j W_ij is the fraction of
+   the particle's neighbourhood that is vapour (0 in the bulk and at a wall, ~0.5 on a flat
+   free surface). */
+inline double clf_volume_kernel(double r, double R)
+{
+  return 7.0 * ivf_smooth_shape(r / R) / (M_PI * R * R);
+}
+
+// dW/dr of clf_volume_kernel: w'(s) = -20 s (1 - s)^3
+inline double clf_volume_kernel_dr(double r, double R)
+{
+  const double s = r / R;
+  if (s >= 1.0) return 0.0;
+  const double a = 1.0 - s;
+  return -140.0 * s * a * a * a / (M_PI * R * R * R);
+}
+
+/* The contact-line density of a liquid particle: with the smoothed colour gradients of the
+   liquid and of the solid, G_l = sum_{liquid j} V_j grad_i W_ij and G_s likewise over the
+   solid, delta_cl = |G_l x G_s|.  It vanishes in the bulk, along a wetted wall (G_l parallel
+   to G_s) and on a free surface away from the solid (G_s = 0), and is largest where the free
+   surface meets the solid; for two straight interfaces the plane integral of |grad C_l x
+   grad C_s| is exactly 1 whatever the angle between them (the 2D delta-function identity). */
+inline double clf_line_density(double glx, double gly, double gsx, double gsy)
+{
+  return std::fabs(glx * gsy - gly * gsx);
+}
+
+/* The weight of a neighbour's contact-line density in a particle's contact-line total Q_i:
+   1 within half the reach, then falling smoothly to 0 at the reach (the shape of the smooth
+   IVF), so that a share never jumps when a neighbour crosses the reach. */
+inline double clf_cluster_weight(double s)
+{
+  return s <= 0.5 ? 1.0 : ivf_smooth_shape(2.0 * s - 1.0);
+}
+
+/* The friction's drag over one step, backward Euler together with the particle's other forces
+   F_o:  F = -G/(1 + x) (dv + dt F_o / m),  x = G dt / m  (G in kg/s per metre of depth in 2D).
+   At a steady state (dv constant) it gives F_o = G dv exactly - the force balance of the MKT
+   law, whatever x - and with F_o = 0 dv falls by 1/(1 + x) per step, never overshooting: no
+   time-step limit follows from zeta.  (The exact exponential decay of dv alone would, at
+   x ~ 1, hold a steadily pushed particle with only (1 - e^-x)/x of the drag.)  Returns G/(1 + x). */
+inline double clf_drag_coefficient(double G, double dt, double m)
+{
+  return G / (1.0 + G * dt / m);
+}
+
+/* ======================================================================
    Time-step limits (Eqs. 3.21-3.23 and the explicit IVF)
    ====================================================================== */
 
 inline double dt_cfl(double h, double cmax, double umax) { return 0.25 * h / (cmax + umax); }    // Eq. 3.21
+// the decks' step: factor x Eq. 3.21 for the liquid at rest (u = 0), (factor 0.25) h / c
+inline double dt_cfl_rest(double h, double c, double factor) { return factor * 0.25 * h / c; }
 inline double dt_force(double h, double amax) { return 0.25 * std::sqrt(h / amax); }             // Eq. 3.22
 inline double dt_viscous(double h, double nu) { return 0.125 * h * h / nu; }                     // Eq. 3.23
 // MODEL.md's rough 2D estimate of the AV's kinematic viscosity, nu ~ alpha c h / 8
+/* The liquid's rest density: the SPH pressure that holds the IPF cohesion compresses the
+   default liquid (alpha1 = 5.42e-4 J at L0ref, c = 42 m/s) by 1.04% at L0ref (slab, measured
+   1010.4 kg/m3; docs/calibration.md), the excess ~ 1/L0 as the IPF strength a1 ~ L0 over L0^2.
+   Decks start the liquid there, which spares the initial collapse. */
+inline double rest_density(double rho0, double L0, double L0ref)
+{
+  // rounded as the decks' formula rho0*(1.0+0.0104/res) was (volatile: no fused multiply-add)
+  volatile double factor = 1.0 + 0.0104 / (L0 / L0ref);
+  return rho0 * factor;
+}
+
 inline double nu_estimate(double alpha, double c, double h) { return alpha * c * h / 8.0; }
 // the IVF number g dt / m (2 eta* dt / m in 2D) and the limit that keeps it <= 0.1
 inline double ivf_number(double g, double dt, double m) { return g * dt / m; }

@@ -3,8 +3,11 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "command_sph_checkvar.h"
+#include "command_sph_model.h"
 #include "compute_sph_dtlimit.h"
 #include "compute_sph_pressure.h"
+#include "fix_sph_clfriction.h"
 #include "fix_sph_guard.h"
 #include "fix_sph_xsph.h"
 #include "pair_sph_capillary.h"
@@ -18,12 +21,13 @@ using namespace LAMMPS_NS;
 namespace {
 // one factory per kind of style: pair styles take (lmp), fixes and computes (lmp, narg, arg)
 template <class T> Pair *make_pair(LAMMPS *lmp) { return new T(lmp); }
+template <class T> Command *make_command(LAMMPS *lmp) { return new T(lmp); }
 template <class T> Fix *make_fix(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg); }
 template <class T> Compute *make_compute(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg); }
 
 struct StyleEntry {
   const char *style, *name, *info;
-  lammpsplugin_factory1 *v1;    // pair styles
+  lammpsplugin_factory1 *v1;    // pair styles, commands
   lammpsplugin_factory2 *v2;    // fixes, computes
 };
 
@@ -42,6 +46,12 @@ const StyleEntry STYLES[] = {
      (lammpsplugin_factory2 *) &make_fix<FixCapsphXSPH>},
     {"fix", "sph/guard", "capsph: stability guard and adaptive time step (MODEL.md 3.21-3.23)", nullptr,
      (lammpsplugin_factory2 *) &make_fix<FixCapsphGuard>},
+    {"fix", "sph/clfriction", "capsph: contact-line friction, molecular-kinetic theory (optional, not in the thesis)",
+     nullptr, (lammpsplugin_factory2 *) &make_fix<FixCapsphCLFriction>},
+    {"command", "sph/checkvar", "capsph: deck checks of -var values (a number) and names (read by the deck)",
+     (lammpsplugin_factory1 *) &make_command<CommandCapsphCheckVar>, nullptr},
+    {"command", "sph/model", "capsph: a deck variable from one of the model's equations (the CFL step, the rest density)",
+     (lammpsplugin_factory1 *) &make_command<CommandCapsphModel>, nullptr},
     {"compute", "sph/dtlimit", "capsph: stable time step limits (MODEL.md 3.21-3.23, IVF)", nullptr,
      (lammpsplugin_factory2 *) &make_compute<ComputeCapsphDtLimit>},
     {"compute", "sph/pressure", "capsph: per-atom EOS pressure with the floor (MODEL.md 3.16, 6.1)", nullptr,

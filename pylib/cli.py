@@ -25,6 +25,7 @@ import warnings
 
 from . import io, report
 from .measure import MEASUREMENTS
+from .measure.tube import time_or_auto
 from .studies import bridge_table, calibrate, slip_table, tube_table
 from .sweep import SweepError
 from .sweep import cli as sweep_cli
@@ -146,7 +147,9 @@ def parser() -> argparse.ArgumentParser:
                        description="angle-vs-Ca table and plot of the tube runs under ROOT "
                                    "(the layout of inputs/tube.in and the tube sweeps)")
     t.add_argument("root", metavar="ROOT", help="folder with equil.dump and the run folders")
-    t.add_argument("--t-start", type=float, help="average after this time (s); default half the run")
+    t.add_argument("--t-start", type=time_or_auto,
+                   help="average after this time (s), or 'auto': from the start of each run's plateau "
+                        "(Chodera 2016); default the last third of each run")
     t.add_argument("--out", help="output folder (default ROOT)")
     t.set_defaults(handler=run_tube_table)
     sl = sub.add_parser("slip-table", help="slip length of the IVF from a set of channel runs (Eq. 3.29)",

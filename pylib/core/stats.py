@@ -257,3 +257,34 @@ def smoothed_histogram(x, y, bins=(60, 60), sigma: float = 1.5, range_=None):
     if H.max() > 0:
         H = H / H.max()
     return H, xe, ye
+
+
+# -- the start of a plateau ------------------------------------------------------------------
+def plateau_start(x, min_samples: int = 16, t=None, tolerance: float | None = None) -> int:
+    """The index from which a series is stationary, by the automated equilibration detection
+    of Chodera (J. Chem. Theory Comput. 12, 1799, 2016): over every start k that leaves at
+    least ``min_samples`` values, the number of effectively uncorrelated samples after it,
+    N_eff(k) = (n - k) / g(k) with the statistical inefficiency g = max(2 tau_int, 1) of
+    x[k:], is largest at the start of the plateau (an early start adds the transient, which
+    inflates g; a late one discards good samples).  tau_int of a tail that still relaxes can
+    come out short (the autocorrelation window is cut early), so with ``tolerance`` (and the
+    times ``t``) only starts whose tail drifts by at most that much (a straight line's change
+    over the tail) qualify; if none does, the largest N_eff over all starts is returned and
+    the caller's steadiness test calls the window transient.  0 for a series stationary from
+    the start."""
+    v = np.asarray(x, dtype=float)
+    n = len(v)
+    if n < min_samples or not np.all(np.isfinite(v)):
+        raise ValueError(f"a plateau start needs {min_samples} finite values, got {n} ({np.isfinite(v).sum()} finite)")
+    tt = np.arange(n, dtype=float) if t is None else np.asarray(t, dtype=float)
+    starts = np.arange(n - min_samples + 1)
+    n_eff = np.array([(n - k) if np.ptp(v[k:]) == 0 else (n - k) / max(2.0 * autocorrelation_time(v[k:]), 1.0)
+                      for k in starts])
+    ok = np.ones(len(starts), bool)
+    if tolerance is not None:
+        for k in starts:
+            tc = tt[k:] - tt[k:].mean()
+            slope = float(tc @ (v[k:] - v[k:].mean()) / (tc @ tc))
+            ok[k] = abs(slope * np.ptp(tt[k:])) <= tolerance
+    pool = starts[ok] if ok.any() else starts
+    return int(pool[np.argmax(n_eff[pool])])

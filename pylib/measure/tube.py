@@ -55,6 +55,11 @@ _KEYS = ("time", "step", "theta_left", "theta_right", "theta_mean", "theta_left_
          "n_points", "rms", "v_column", "v_substrate", "noise_rms", "noise_median")
 
 
+def time_or_auto(text: str):
+    """A window start from the command line: a time (s) or 'auto'."""
+    return "auto" if text == "auto" else float(text)
+
+
 def contact_line_speed(t, h, window: int = 5) -> np.ndarray:
     """dh/dt from a straight-line fit over ``window`` consecutive frames centred on each
     frame (fewer at the ends); works for uneven frame times. ``window`` = 2 gives the plain
@@ -273,8 +278,9 @@ class TubeMeniscus(DumpAnalysis):
 
     @classmethod
     def add_arguments(cls, p):
-        p.add_argument("--t-start", type=float, default=None,
-                       help="average from this time (s); default: the last third of the run")
+        p.add_argument("--t-start", type=time_or_auto, default=None,
+                       help="average from this time (s), or 'auto': from the start of the angle's "
+                            "plateau (Chodera 2016); default: the last third of the run")
         p.add_argument("--theta-s", type=float, help="quasi-static angle, deg")
         p.add_argument("--theta-s-from", metavar="SLOW_RUN_DIR",
                        help="take the quasi-static angle from a very slow run")
@@ -298,6 +304,19 @@ class TubeMeniscus(DumpAnalysis):
         for k in _KEYS:
             self._rows[k].append(a[k])
 
+    def window_start(self, time, theta) -> float:
+        """The averaging window's start: ``t_start`` (s) if given; 'auto': the start of the
+        angle's plateau (:func:`pylib.core.stats.plateau_start`, at least 16 frames, among the
+        starts whose window drifts by at most the drift tolerance; the frames whose angle could
+        not be measured are skipped); None: the last third of the run."""
+        if self.t_start is None:
+            return float(time[0] + (2.0 / 3.0) * np.ptp(time))
+        if self.t_start != "auto":
+            return float(self.t_start)
+        ok = np.isfinite(theta)
+        k = stats.plateau_start(theta[ok], t=time[ok], tolerance=self.drift_tolerance)
+        return float(time[ok][k])
+
     def _conclude(self):
         r = self.results
         for k, v in self._rows.items():
@@ -305,7 +324,7 @@ class TubeMeniscus(DumpAnalysis):
         r.v_t = contact_line_speed(r.time, r.h_cl, self.window)
         eta, gamma = self.meta.get("eta"), self.meta.get("gamma")
         r.Ca = eta * np.abs(r.v_t) / gamma if eta and gamma else np.full_like(r.v_t, np.nan)
-        t_start = self.t_start if self.t_start is not None else r.time[0] + (2.0 / 3.0) * np.ptp(r.time)
+        t_start = self.window_start(r.time, r.theta_mean)
         sel = r.time >= t_start
         s = {"direction": self.meta.get("direction"), "U": self.meta.get("U"), "eta": eta,
              "gamma": gamma, "theta_s": self.theta_s, "n_frames": int(sel.sum()),

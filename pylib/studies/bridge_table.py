@@ -3,10 +3,11 @@
 For every run folder under a root (``<root>/**/<mode>_U<U>_floor<floor>/`` as
 inputs/bridge.in and the bridge sweeps lay them out, each analysed by
 ``python -m pylib bridge``), one row from meta.json and ``analysis/bridge_summary.json``:
-U, mode, alpha2top, alpha2bot (and the contact angles they give, from the calibration
-table), the rupture mode at the 3 mm gap and at the end, rupture time and gap, omega (top,
+U, mode, alpha2top, alpha2bot (and the contact angles they give, from the sessile calibration
+of today's wall and of the earlier one), the repeat's seed, the rupture mode at the 3 mm gap and at the end, rupture time and gap, omega (top,
 bottom, satellites), the satellite sizes.  Writes ``bridge_table.csv`` / ``.json`` and
-``bridge_rupture_map.png`` (rupture gap against U per wettability, the not-ruptured runs at
+``bridge_repeats.csv`` (when cases were repeated with different seeds: omega and the rupture
+gap averaged over the repeats, with their spread), ``bridge_rupture_map.png`` (rupture gap against U per wettability, the not-ruptured runs at
 the top of the frame: Fig. 6.6's information) and ``bridge_transfer.png`` (omega against
 theta_bottom per U: Fig. 6.7).
 """
@@ -23,15 +24,43 @@ from ..report import plots
 from .calibrate import TABLES, interpolate, read_table
 
 
-def angle_of(alpha2: float) -> float:
-    """The static angle (deg) of alpha2 (J at L0ref) from the sessile calibration table
-    (docs/data/calibration/theta_vs_alpha2.csv), linearly extrapolated past its hydrophilic
-    end as ``python -m pylib calibrate --extrapolate`` does; NaN without the table."""
+#: the sessile calibration of today's (energy-consistent) wall, and of the earlier one
+CURRENT_WALL_TABLE, OLD_WALL_TABLE = "theta_vs_alpha2_wall2.csv", "theta_vs_alpha2.csv"
+
+
+def angle_of(alpha2: float, table: str = CURRENT_WALL_TABLE) -> float:
+    """The static angle (deg, circle fit) of alpha2 (J at L0ref) from a sessile calibration
+    table of docs/data/calibration/ (default: today's wall, docs/calibration.md), linearly
+    inter- and extrapolated as ``python -m pylib calibrate --extrapolate`` does; NaN without the
+    table or the value."""
     try:
-        t = read_table(os.path.join(TABLES, "theta_vs_alpha2.csv"))
-    except (OSError, ValueError):
+        t = read_table(os.path.join(TABLES, table))
+        ok = [i for i, th in enumerate(t["theta"]) if th == th]    # the runs that gave an angle
+        return interpolate(float(alpha2), [t["alpha2"][i] for i in ok], [t["theta"][i] for i in ok])
+    except (OSError, ValueError, TypeError, KeyError):
         return float("nan")
-    return interpolate(float(alpha2), t["alpha2"], t["theta"])
+
+
+def repeats_summary(rows) -> list:
+    """Per (U, mode, floor, alpha2top, alpha2bot): the runs' count, omega's mean and standard
+    deviation over the repeats (different initial noise, -var seed) and the standard error of
+    the mean; the rupture gap likewise."""
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["U"], r["mode"], r["floor"], r["alpha2top"], r["alpha2bot"]), []).append(r)
+    out = []
+    for key, rs in sorted(groups.items(), key=lambda kv: tuple(str(k) for k in kv[0])):
+        row = dict(zip(("U", "mode", "floor", "alpha2top", "alpha2bot"), key))
+        row.update(theta_top=rs[0]["theta_top"], theta_bottom=rs[0]["theta_bottom"], n=len(rs))
+        for name in ("omega", "rupture_gap"):
+            vals = [r[name] for r in rs if r[name] is not None]
+            n = len(vals)
+            mean = sum(vals) / n if n else None
+            sd = (sum((v - mean) ** 2 for v in vals) / (n - 1)) ** 0.5 if n > 1 else None
+            row.update({f"{name}_mean": mean, f"{name}_std": sd, f"{name}_sem": sd / n ** 0.5 if sd is not None else None,
+                        f"{name}_n": n})
+        out.append(row)
+    return out
 
 
 def bridge_rows(root: str) -> list:
@@ -47,6 +76,9 @@ def bridge_rows(root: str) -> list:
         rows.append({"run": os.path.relpath(d, root), "U": m.get("U"), "mode": m.get("mode"),
                      "floor": m.get("floor"), "alpha2top": m.get("alpha2top"), "alpha2bot": m.get("alpha2bot"),
                      "theta_top": angle_of(m.get("alpha2top")), "theta_bottom": angle_of(m.get("alpha2bot")),
+                     "theta_top_oldwall": angle_of(m.get("alpha2top"), OLD_WALL_TABLE),
+                     "theta_bottom_oldwall": angle_of(m.get("alpha2bot"), OLD_WALL_TABLE),
+                     "seed": m.get("seed"), "vnoise": m.get("vnoise"),
                      "mode_at_3mm": s.get("mode_at_gapmode"), "mode_end": s.get("mode"),
                      "rupture_time": s.get("rupture_time"), "rupture_gap": s.get("rupture_gap"),
                      "final_gap": s.get("final_gap"), "omega": s.get("omega"),
@@ -64,6 +96,10 @@ def bridge_table(root: str, out: str | None = None) -> dict:
     cols = {k: [r[k] for r in rows] for k in rows[0]}
     files = {"csv": write_csv(os.path.join(out, "bridge_table.csv"), cols),
              "json": write_json(os.path.join(out, "bridge_table.json"), {"runs": rows})}
+    summary = repeats_summary(rows)
+    if any(r["n"] > 1 for r in summary):
+        scol = {k: [r[k] for r in summary] for k in summary[0]}
+        files["repeats_csv"] = write_csv(os.path.join(out, "bridge_repeats.csv"), scol)
     files["rupture_map"] = plot_rupture_map(os.path.join(out, "bridge_rupture_map.png"), rows)
     if len({r["alpha2bot"] for r in rows}) > 1 and any(r["alpha2top"] != r["alpha2bot"] for r in rows):
         files["transfer"] = plot_transfer(os.path.join(out, "bridge_transfer.png"), rows)
@@ -92,11 +128,18 @@ def plot_rupture_map(path: str, rows) -> str:
 
 
 def plot_transfer(path: str, rows) -> str:
+    """omega against theta_bottom - theta_top per U: the mean over the repeats (line) and
+    every run (dots)"""
     curves = []
+    summary = repeats_summary(rows)
     for k, U in enumerate(sorted({r["U"] for r in rows})):
-        sel = sorted((r for r in rows if r["U"] == U and r["omega"] is not None), key=lambda r: r["theta_bottom"])
-        curves.append(([r["theta_bottom"] - r["theta_top"] for r in sel], [r["omega"] for r in sel], "o-",
+        sel = sorted((r for r in summary if r["U"] == U and r["omega_mean"] is not None),
+                     key=lambda r: r["theta_bottom"])
+        curves.append(([r["theta_bottom"] - r["theta_top"] for r in sel], [r["omega_mean"] for r in sel], "o-",
                        {"color": f"C{k}", "label": f"U = {U * 1e3:g} mm/s"}))
+        runs = [r for r in rows if r["U"] == U and r["omega"] is not None]
+        curves.append(([r["theta_bottom"] - r["theta_top"] for r in runs], [r["omega"] for r in runs], ".",
+                       {"color": f"C{k}"}))
     return plots.lines(path, curves, "theta_bottom - theta_top [deg]", "transfer ratio omega (top / all)",
                        hline=0.5)
 

@@ -37,6 +37,14 @@ BAD = [
     ("slab", {"adapt": "maybe"}, ["-var adapt maybe is not allowed"]),
     ("channel", {"L0": 1e-2}, ["-var L0 0.01 is out of range"]),
     ("poiseuille", {"umax": 0}, ["-var umax 0 is out of range"]),
+    # not a number (LAMMPS alone reads it as 0), and a name no line of the deck reads
+    ("tube", {"U": "fast"}, ["-var U fast is not a number"]),
+    ("bridge", {"gapmax": "4.5mm"}, ["-var gapmax 4.5mm is not a number"]),
+    ("tube", {"Uu": 0.02}, ["-var Uu 0.02 is read by no line", "did you mean -var U?"]),
+    ("tube", {"etastr": 0.003}, ["-var etastr 0.003 is read by no line", "did you mean -var etastar?"]),
+    ("sessile", {"alpha3": 1e-4}, ["-var alpha3 0.0001 is read by no line"]),
+    ("droplet", {"zeta": 1.0}, ["-var zeta 1.0 is out of range", "this scene has no solid"]),
+    ("slab", {"etastar": 0.003}, ["-var etastar 0.003 is out of range", "this scene has no solid"]),
 ]
 
 

@@ -12,7 +12,7 @@ import pytest
 from lmp_run import ROOT, LammpsError, run_lmp
 
 EXAMPLES = ["pair_sph_tait", "pair_sph_ipf", "pair_sph_wall", "pair_sph_ivf", "pair_sph_capillary",
-            "fix_sph_xsph", "fix_sph_guard", "compute_sph_dtlimit"]
+            "fix_sph_xsph", "fix_sph_guard", "fix_sph_clfriction", "compute_sph_dtlimit"]
 L0, RHO0 = 2.5e-5, 1000.0
 H, M0 = 3.0 * L0, RHO0 * L0 * L0
 
@@ -135,6 +135,13 @@ def test_ivf_slows_the_sliding_particle_at_the_analytic_rate():
     assert r["u_ratio"] == pytest.approx(r["expected"], rel=1e-3)
     assert r["u_ratio"] < 0.2
     assert r["ivf_number"] < 0.01
+
+
+def test_clfriction_gives_minus_zeta_u_per_contact_line():
+    """two contact lines (the shares add up to 2 within 3e-4) and F = -2 zeta u within 5e-4"""
+    _, r = run_example("fix_sph_clfriction")
+    assert r["lines"] == pytest.approx(2.0, abs=1e-3)
+    assert r["force"] == pytest.approx(r["expected"], rel=5e-4)
 
 
 def test_xsph_keeps_sound_waves_bounded_and_momentum_zero():

@@ -259,3 +259,17 @@ def ivf(x, v, types, box, coeff, dim=2, solid=()):
         vir += np.array([dd[0] * fv[0], dd[1] * fv[1], dd[2] * fv[2],
                          dd[0] * fv[1], dd[0] * fv[2], dd[1] * fv[2]])
     return f, vir
+
+
+def xsph_sum(x, v, rho, mass, box, kind, h):
+    """Eq. 3.20's XSPH sum, sum_j 2 m_j (v_j - v_i) W_ij / (rho_i + rho_j), per particle (the
+    standard Monaghan sign, MODEL.md), for one liquid type."""
+    i, j, d = pairs(x, box)
+    r = np.linalg.norm(d[:, :2], axis=1)
+    f, _ = kernel_f_df(kind, r / h)
+    W = SIGMA[(kind, 2)] / h ** 2 * f * (r / h < SUPPORT[kind])
+    out = np.zeros_like(v)
+    w = (2.0 * W / (rho[i] + rho[j]))[:, None]
+    np.add.at(out, i, mass[j][:, None] * w * (v[j] - v[i]))
+    np.add.at(out, j, mass[i][:, None] * w * (v[i] - v[j]))
+    return out

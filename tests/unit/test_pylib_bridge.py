@@ -150,7 +150,8 @@ def test_force_formulas():
 
 def test_bridge_table_collects_runs_and_maps_alpha2_to_angles(tmp_path):
     """bridge-table: one row per run folder from meta.json and the analysis summary; alpha2
-    becomes the calibrated static angle (5.69e-4 J -> 38.4 deg, the sessile table's end);
+    becomes the calibrated static angle (5.69e-4 J -> 65.8 deg with today's wall, 38.4 deg with
+    the earlier one);
     the rupture map and transfer plots are written."""
     import json
     from pylib import io as pio
@@ -169,8 +170,37 @@ def test_bridge_table_collects_runs_and_maps_alpha2_to_angles(tmp_path):
     files = bridge_table.bridge_table(str(tmp_path))
     rows = json.load(open(files["json"]))["runs"]
     assert len(rows) == 3
-    assert bridge_table.angle_of(5.69e-4) == pytest.approx(38.42, abs=0.01)
-    assert rows[0]["theta_top"] == pytest.approx(40.1, abs=0.2)
-    assert rows[0]["theta_bottom"] == pytest.approx(20.1, abs=0.5)     # extrapolated end
+    # today's wall (docs/calibration.md): 5.69e-4 J -> 65.8 deg; the earlier wall's table: 38.4
+    assert bridge_table.angle_of(5.69e-4) == pytest.approx(65.80, abs=0.01)
+    assert bridge_table.angle_of(5.69e-4, bridge_table.OLD_WALL_TABLE) == pytest.approx(38.42, abs=0.01)
+    assert rows[0]["theta_top"] == pytest.approx(66.2, abs=0.1)
+    assert rows[0]["theta_bottom"] == pytest.approx(64.8, abs=0.1)
+    assert rows[0]["theta_top_oldwall"] == pytest.approx(40.1, abs=0.2)
+    assert rows[0]["theta_bottom_oldwall"] == pytest.approx(20.1, abs=0.5)     # extrapolated end
     assert {r["mode_end"] for r in rows} == {"ruptured", "not ruptured"}
     assert os.path.getsize(files["rupture_map"]) > 0 and os.path.getsize(files["transfer"]) > 0
+
+
+def test_bridge_table_averages_the_repeats(tmp_path):
+    """runs that differ only by their seed are averaged: omega's mean, standard deviation and
+    standard error over the repeats (bridge_repeats.csv)"""
+    import json
+    from pylib import io as pio
+    from pylib.studies import bridge_table
+    for seed, om in ((1, 0.48), (2, 0.50), (3, 0.52)):
+        d = tmp_path / f"both_U0.1_flooryes_s{seed}"
+        (d / "analysis").mkdir(parents=True)
+        (d / "bridge.dump").write_text("")
+        pio.write_meta(str(d), {"U": 0.1, "mode": "both", "floor": 1, "alpha2top": 5e-4, "alpha2bot": 5.69e-4,
+                                "seed": seed, "vnoise": 0.001})
+        json.dump({"mode": "ruptured", "mode_at_gapmode": "ruptured", "rupture_gap": 3e-3 + seed * 1e-4,
+                   "rupture_time": 0.01, "final_gap": 4.5e-3, "omega": om, "omega_bottom": 1 - om,
+                   "omega_satellite": 0.0, "satellite_sizes": []}, open(d / "analysis" / "bridge_summary.json", "w"))
+    files = bridge_table.bridge_table(str(tmp_path))
+    from pylib.io import read_csv
+    rep = read_csv(files["repeats_csv"])
+    assert list(rep["n"]) == [3]
+    assert rep["omega_mean"][0] == pytest.approx(0.50)
+    assert rep["omega_std"][0] == pytest.approx(0.02)
+    assert rep["omega_sem"][0] == pytest.approx(0.02 / 3 ** 0.5)
+    assert rep["rupture_gap_mean"][0] == pytest.approx(3.2e-3)

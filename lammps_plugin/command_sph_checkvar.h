@@ -1,0 +1,27 @@
+/* capsph: the command sph/checkvar - the deck checks LAMMPS's input language cannot make:
+   a -var value that is not a number, and a -var that no line of the deck reads (misspelt).
+   Used by inputs/include/setup/check.lmp. */
+#ifndef CAPSPH_COMMAND_SPH_CHECKVAR_H
+#define CAPSPH_COMMAND_SPH_CHECKVAR_H
+
+#include "command.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class CommandCapsphCheckVar : public Command {
+ public:
+  CommandCapsphCheckVar(class LAMMPS *lmp) : Command(lmp) {}
+  void command(int, char **) override;
+
+ private:
+  void check_number(int, char **);
+  void check_known(int, char **);
+  [[noreturn]] void refuse(const std::string &);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
