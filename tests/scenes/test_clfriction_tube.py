@@ -10,14 +10,11 @@ Asserted, each against the same run with the friction off:
   0.6-1.6 of zeta (measured 0.85-1.3 in the tube study, docs/tube.md), the two about equal
   (the linear law is symmetric): their ratio within 0.5-2.
 """
-import json
 import math
-from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from lmp_run import run_lmp
-from pylib.studies import tube_table
+from tube_runs import reduced_tube
 
 REDUCED = {"L0": 5e-5, "tequil": 0.008, "tdamp": 0.005, "duration": 0.015, "nframes": 30,
            "U": 0.04, "av": 0.9, "eta_cal": 0.177, "etastar": 0.0}
@@ -28,18 +25,9 @@ CASES = [("advancing", 0.0), ("receding", 0.0), ("advancing", ZETA), ("receding"
 
 @pytest.fixture(scope="module")
 def table(tmp_path_factory):
-    out = tmp_path_factory.mktemp("tube_clf")
-    run_lmp("inputs/tube.in", dict(REDUCED, out=out, stop_after_equil="yes"), timeout=1200)
-
-    def case(c):
-        run_lmp("inputs/tube.in", dict(REDUCED, direction=c[0], zeta=c[1], out=out), timeout=1200)
-
-    with ThreadPoolExecutor(2) as pool:
-        list(pool.map(case, CASES))
-    data = json.load(open(tube_table.tube_table(str(out))["json"]))
-    rows = {}
-    for r in data["runs"]:
-        rows[(r["direction"], ZETA if "zeta" in r["run"] else 0.0)] = r
+    data = reduced_tube(tmp_path_factory.mktemp("tube_clf"), REDUCED,
+                        [{"direction": d, "zeta": z} for d, z in CASES])
+    rows = {(r["direction"], ZETA if "zeta" in r["run"] else 0.0): r for r in data["runs"]}
     return data["static"], rows
 
 

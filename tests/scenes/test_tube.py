@@ -14,15 +14,11 @@ errors, and never below the run-to-run spread of ~1 deg):
 - without it the wall is free-slip: advancing and receding stay at the same angle;
 - the column follows the substrate (the liquid's mean velocity within 0.1 U of U).
 """
-import json
 import math
-import os
-from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from lmp_run import run_lmp
-from pylib.studies import tube_table
+from tube_runs import reduced_tube
 
 REDUCED = {"L0": 5e-5, "tequil": 0.008, "tdamp": 0.005, "duration": 0.015, "nframes": 30,
            "U": 0.04, "av": 0.9, "eta_cal": 0.177}
@@ -32,17 +28,8 @@ SPREAD = 1.0      # deg: the run-to-run spread of the reduced angles (docs/tube.
 
 @pytest.fixture(scope="module")
 def table(tmp_path_factory):
-    out = tmp_path_factory.mktemp("tube")
-    run_lmp("inputs/tube.in", dict(REDUCED, out=out, stop_after_equil="yes"), timeout=1200)
-
-    def case(c):
-        run_lmp("inputs/tube.in", dict(REDUCED, direction=c[0], etastar=c[1], out=out), timeout=1200)
-
-    with ThreadPoolExecutor(2) as pool:
-        list(pool.map(case, CASES))
-    files = tube_table.tube_table(str(out))
-    assert os.path.getsize(files["plot"]) > 0
-    data = json.load(open(files["json"]))
+    data = reduced_tube(tmp_path_factory.mktemp("tube"), REDUCED,
+                        [{"direction": d, "etastar": e} for d, e in CASES])
     return data["static"], {(r["direction"], r["etastar"]): r for r in data["runs"]}
 
 

@@ -7,6 +7,7 @@ import os
 import numpy as np
 import pytest
 
+import config
 from lmp_run import DECK_2D, LammpsError, ROOT, read_dump_last, run_lmp, thermo_table
 
 L0 = 2.5e-5
@@ -17,21 +18,8 @@ DT = 1.0e-7
 # L0 above the plate's top row, columns aligned; the liquid moves at vx, the plate rests.  On
 # this lattice the vapour fraction is -0.014 inside, 0.19 on a flat face; the contact-line
 # density |G_l x G_s| is zero except at the two bottom corners (90 deg contact lines)
-SCENE = DECK_2D + """boundary p f p
-atom_modify map array
-newton {newton}
-region box block 0 {lx} -3e-4 3e-4 {zlo} {zhi} units box
-create_box 2 box
-lattice sq {L0} origin 0.5 0.5 0.0
-region liq block 1e-4 3e-4 0.0 1.5e-4 INF INF units box
-region sol block INF INF -2.5e-4 0.0 INF INF units box
-create_atoms 1 region liq
-create_atoms 2 region sol
-group liquid type 1
-group solid type 2
-mass * {M}
-set group all sph/rho 1000.0
-velocity liquid set {vx} 0.0 0.0 units box
+SCENE = DECK_2D + """newton {newton}
+{block}velocity liquid set {vx} 0.0 0.0 units box
 pair_style sph/capillary wendland2 {h} floor yes solid 2
 pair_coeff 1 1 sph 1000.0 42.0 0.0 ipf 5.42e-4
 pair_coeff 1 2 sph 1000.0 42.0 0.0 ipf 5.69e-4
@@ -50,7 +38,7 @@ run {steps}
 
 def scene(tmp_path, zeta=1.0, vx=0.01, steps=0, newton="on", fix=None, dt=DT, tag="a", **kw):
     dump = str(tmp_path / f"clf_{tag}.dump")
-    v = dict(newton=newton, lx=5e-4, zlo=-0.5 * L0, zhi=0.5 * L0, L0=L0, M=M, vx=vx, h=7.5e-5, dt=dt,
+    v = dict(newton=newton, block=config.block_on_plate(), vx=vx, h=7.5e-5, dt=dt,
              steps=steps, dump=dump, thermo=" ".join(f"f_clf[{k}]" for k in range(1, 6)),
              columns="f_clf[1] f_clf[2]",
              fix=fix or f"fix clf liquid sph/clfriction zeta {zeta} solid solid")

@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 from lammps import LMP_STYLE_ATOM, LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR, LMP_TYPE_VECTOR, lammps
 
+import config
 import reference_model as ref
 from lmp_run import PLUGIN, ROOT
 
@@ -83,42 +84,35 @@ STYLES = {
 }
 
 
-@pytest.mark.parametrize("style", sorted(STYLES))
-@pytest.mark.parametrize("floor", ["yes", "no"])
-def test_pressure_and_continuity_powers_cancel(style, floor):
+def box_powers(style, floor, av, seed):
+    """the powers of the disordered box after 'run 0' with one fluid style"""
     lmp = new_lammps()
     try:
-        disordered_box(lmp)
-        lmp.commands_string(STYLES[style].format(h=3 * L0, floor=floor, av=0.0) + f"""
+        disordered_box(lmp, seed=seed)
+        lmp.commands_string(STYLES[style].format(h=3 * L0, floor=floor, av=av) + f"""
 compute p all sph/pressure
 neighbor {0.3 * L0} bin
 fix integrate all sph/xsph psi 0.0
 timestep 1e-7
 run 0
 """)
-        p_force, p_eos, scale = powers(lmp)
-        assert abs(p_force) > 1e-3 * scale                       # a real exchange, both ways
-        assert abs(p_force + p_eos) < 1e-12 * scale
+        return powers(lmp)
     finally:
         lmp.close()
+
+
+@pytest.mark.parametrize("style", sorted(STYLES))
+@pytest.mark.parametrize("floor", ["yes", "no"])
+def test_pressure_and_continuity_powers_cancel(style, floor):
+    p_force, p_eos, scale = box_powers(style, floor, av=0.0, seed=3)
+    assert abs(p_force) > 1e-3 * scale                           # a real exchange, both ways
+    assert abs(p_force + p_eos) < 1e-12 * scale
 
 
 @pytest.mark.parametrize("style", sorted(STYLES))
 def test_artificial_viscosity_only_dissipates(style):
-    lmp = new_lammps()
-    try:
-        disordered_box(lmp, seed=5)
-        lmp.commands_string(STYLES[style].format(h=3 * L0, floor="yes", av=0.5) + f"""
-compute p all sph/pressure
-neighbor {0.3 * L0} bin
-fix integrate all sph/xsph psi 0.0
-timestep 1e-7
-run 0
-""")
-        p_force, p_eos, scale = powers(lmp)
-        assert p_force + p_eos < -1e-6 * scale
-    finally:
-        lmp.close()
+    p_force, p_eos, scale = box_powers(style, "yes", av=0.5, seed=5)
+    assert p_force + p_eos < -1e-6 * scale
 
 
 WALL = """
@@ -193,23 +187,7 @@ def test_the_wall_frictions_only_dissipate(friction):
             "fix clf liquid sph/clfriction zeta 2.0 solid solid").format(L0=L0, h=3 * L0)
     lmp = new_lammps()
     try:
-        lmp.commands_string(f"""
-units si
-dimension 2
-atom_style sph
-atom_modify map array
-boundary p f p
-region box block 0 5e-4 -3e-4 3e-4 {-0.5 * L0} {0.5 * L0} units box
-create_box 2 box
-lattice sq {L0} origin 0.5 0.5 0.0
-region liq block 1e-4 3e-4 0.0 1.5e-4 INF INF units box
-region sol block INF INF -2.5e-4 0.0 INF INF units box
-create_atoms 1 region liq
-create_atoms 2 region sol
-group liquid type 1
-group solid type 2
-mass * {M}
-set group all sph/rho 1000.0
+        lmp.commands_string("units si\ndimension 2\natom_style sph\n" + config.block_on_plate() + f"""
 velocity liquid create 1e-3 4928 dist gaussian
 velocity solid set 0.02 0.0 0.0 units box
 neighbor {0.3 * L0} bin

@@ -68,3 +68,24 @@ def configuration_files(tmp_path_factory, name: str):
     data = d / "config.data"
     write_data(data, x, v, rho, types)
     return d, data, (x, v, rho, types)
+
+
+def block_on_plate(zlo=-0.5 * L0, zhi=0.5 * L0, lx=5e-4):
+    """LAMMPS lines (after units/dimension/atom_style) of a box periodic in x with a liquid block
+    8 x 6 spacings wide and tall (type 1, x 1e-4 .. 3e-4 m) on a plate as wide as the box (type 2,
+    10 rows), the block's first row L0 above the plate's top row, columns aligned: two contact
+    lines at the block's bottom corners; groups liquid and solid, masses rho0 L0^2, rho = rho0."""
+    return f"""atom_modify map array
+boundary p f p
+region box block 0 {lx} -3e-4 3e-4 {zlo} {zhi} units box
+create_box 2 box
+lattice sq {L0} origin 0.5 0.5 0.0
+region liq block 1e-4 3e-4 0.0 1.5e-4 INF INF units box
+region sol block INF INF -2.5e-4 0.0 INF INF units box
+create_atoms 1 region liq
+create_atoms 2 region sol
+group liquid type 1
+group solid type 2
+mass * {1000.0 * L0 * L0}
+set group all sph/rho 1000.0
+"""
