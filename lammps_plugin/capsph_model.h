@@ -423,6 +423,10 @@ inline double rest_density(double rho0, double L0, double L0ref)
 }
 
 inline double nu_estimate(double alpha, double c, double h) { return alpha * c * h / 8.0; }
+
+/* Plane Poiseuille flow between no-slip walls a distance W apart, driven by a body force g per
+   unit mass: u(y) = g y (W - y) / (2 nu), u_max = g W^2 / (8 nu); the force for a u_max. */
+inline double poiseuille_body_force(double nu, double umax, double W) { return 8.0 * nu * umax / (W * W); }
 // the IVF number g dt / m (2 eta* dt / m in 2D) and the limit that keeps it <= 0.1
 inline double ivf_number(double g, double dt, double m) { return g * dt / m; }
 inline double dt_ivf(double m, double g) { return 0.1 * m / g; }

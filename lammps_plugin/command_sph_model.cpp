@@ -7,6 +7,8 @@
                                            density, docs/calibration.md)
    sph/model NAME etastar eta L0 Ls        NAME = eta L0 / (L0 + 2 Ls)   (Eq. 3.29: the
                                            interfacial viscosity of a slip length Ls)
+   sph/model NAME poiseuille_force nu umax W   NAME = 8 nu umax / W^2  (the body force per unit
+                                           mass of a plane Poiseuille flow of peak speed umax)
 
    NAME becomes an internal-style variable holding the number (read as v_NAME or ${NAME}),
    printed on the screen and in the log.  The arguments are numbers (a deck gives them as ${...} or $(...)). */
@@ -33,7 +35,8 @@ static const char mcmd[] = "sph/model";
 void CommandCapsphModel::command(int narg, char **arg)
 {
   const char usage[] = "expected 'sph/model NAME timestep h c factor', "
-                       "'sph/model NAME rest_density rho0 L0 L0ref' or 'sph/model NAME etastar eta L0 Ls'";
+                       "'sph/model NAME rest_density rho0 L0 L0ref', 'sph/model NAME etastar eta L0 Ls' or "
+                       "'sph/model NAME poiseuille_force nu umax W'";
   if (narg < 2) error->all(FLERR, "Illegal {} command: {}", mcmd, usage);
   const std::string name = arg[0], what = arg[1];
   double value = 0.0;
@@ -57,6 +60,12 @@ void CommandCapsphModel::command(int narg, char **arg)
     const double Ls = CapsphUtil::nonneg(FLERR, mcmd, "slip length Ls", arg[4], lmp, error);
     value = ivf_etastar(eta, L0, Ls);
     formula = fmt::format("eta L0 / (L0 + 2 Ls) (Eq. 3.29), eta = {}, L0 = {}, Ls = {}", eta, L0, Ls);
+  } else if (what == "poiseuille_force" && narg == 5) {
+    const double nu = CapsphUtil::positive(FLERR, mcmd, "nu", arg[2], lmp, error);
+    const double umax = CapsphUtil::nonneg(FLERR, mcmd, "umax", arg[3], lmp, error);
+    const double W = CapsphUtil::positive(FLERR, mcmd, "W", arg[4], lmp, error);
+    value = poiseuille_body_force(nu, umax, W);
+    formula = fmt::format("8 nu umax / W^2 (plane Poiseuille), nu = {}, umax = {}, W = {}", nu, umax, W);
   } else {
     error->all(FLERR, "Illegal {} command '{}': {}", mcmd, what, usage);
   }
