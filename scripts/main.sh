@@ -6,7 +6,7 @@
 # at a time, over twice the thesis's 1.2 mm travel (the receding meniscus needs ~1 mm to reach
 # its plateau) - analyses every case from the start of its plateau and writes
 # the angle-vs-Ca table and plot to runs/main/ (tube_table.csv, tube_angles_vs_ca.png).
-# ~8 min on 2 cores the first time; a second run skips the finished cases (seconds).
+# ~6 min on 2 cores the first time; a second run skips the finished cases (seconds).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$ROOT/scripts/setup.sh"
