@@ -124,32 +124,33 @@ void CommandCapsphCheckVar::check_known(int narg, char **arg)
                      "repository root); -var names are not checked", arg[1]);
     return;
   }
+  // the candidates: index-style variables (equal, atom, vector and internal ones are the deck's)
   Variable *var = input->variable;
-  std::string unknown, value;
+  auto candidate = [var](int i) {
+    return !(var->equalstyle(i) || var->atomstyle(i) || var->vectorstyle(i) || var->internalstyle(i));
+  };
+  // rank 0 has the text: the first variable no line reads, and the closest one that is read
+  std::string unknown, value, hint;
   if (comm->me == 0) {
     for (int i = 0; i < var->nvar && unknown.empty(); i++) {
-      if (var->equalstyle(i) || var->atomstyle(i) || var->vectorstyle(i) || var->internalstyle(i)) continue;
-      if (!mentions(text, var->names[i])) {
-        unknown = var->names[i];
-        const char *v = var->retrieve(var->names[i]);
-        value = v ? v : "";
-      }
+      if (!candidate(i) || mentions(text, var->names[i])) continue;
+      unknown = var->names[i];
+      const char *v = var->retrieve(var->names[i]);
+      value = v ? v : "";
     }
+    std::string best;
+    size_t dbest = 1000;
+    for (int i = 0; !unknown.empty() && i < var->nvar; i++) {
+      const std::string name = var->names[i];
+      if (!candidate(i) || name == unknown || !mentions(text, name)) continue;
+      const size_t d = distance(name, unknown);
+      if (d < dbest) dbest = d, best = name;
+    }
+    if (dbest <= 3) hint = fmt::format(" (did you mean -var {}?)", best);
   }
   int n = unknown.size();
   MPI_Bcast(&n, 1, MPI_INT, 0, world);
   if (n == 0) return;
-  // the closest name the deck does read, among the index variables defined
-  std::string best;
-  size_t dbest = 1000;
-  for (int i = 0; i < var->nvar; i++) {
-    if (var->equalstyle(i) || var->atomstyle(i) || var->vectorstyle(i) || var->internalstyle(i)) continue;
-    const std::string name = var->names[i];
-    if (name == unknown || !mentions(text, name)) continue;
-    const size_t d = distance(name, unknown);
-    if (d < dbest) dbest = d, best = name;
-  }
-  const std::string hint = dbest <= 3 ? fmt::format(" (did you mean -var {}?)", best) : "";
   refuse(fmt::format("{}: -var {} {} is read by no line of the deck or its include files: misspelt?{} "
                      "The deck's variables are listed at its top and in inputs/include/setup/model.lmp",
                      arg[1], unknown, value, hint));

@@ -32,6 +32,33 @@ using namespace CapsphModel;
 
 static const char mcmd[] = "sph/model";
 
+namespace {
+// one quantity: its three arguments (name, and whether 0 is allowed), its equation, its formula
+struct Quantity {
+  const char *what;
+  const char *args[3];
+  bool zero_ok[3];
+  double (*value)(double, double, double);
+  const char *formula;
+};
+
+// the 15 digits that 'timestep ${dt}' passes on: v_dt is then the step the run takes
+double timestep(double h, double c, double factor)
+{
+  return std::stod(fmt::format("{:.15g}", dt_cfl_rest(h, c, factor)));
+}
+
+const Quantity QUANTITIES[] = {
+    {"timestep", {"h", "c", "factor"}, {false, false, false}, &timestep, "factor x 0.25 h/c (Eq. 3.21)"},
+    {"rest_density", {"rho0", "L0", "L0ref"}, {false, false, false}, &rest_density,
+     "rho0 (1 + 0.0104 / (L0/L0ref))"},
+    {"etastar", {"eta", "L0", "slip length Ls"}, {false, false, true}, &ivf_etastar,
+     "eta L0 / (L0 + 2 Ls) (Eq. 3.29)"},
+    {"poiseuille_force", {"nu", "umax", "W"}, {false, true, false}, &poiseuille_body_force,
+     "8 nu umax / W^2 (plane Poiseuille)"},
+};
+}    // namespace
+
 void CommandCapsphModel::command(int narg, char **arg)
 {
   const char usage[] = "expected 'sph/model NAME timestep h c factor', "
@@ -39,36 +66,19 @@ void CommandCapsphModel::command(int narg, char **arg)
                        "'sph/model NAME poiseuille_force nu umax W'";
   if (narg < 2) error->all(FLERR, "Illegal {} command: {}", mcmd, usage);
   const std::string name = arg[0], what = arg[1];
-  double value = 0.0;
-  std::string formula;
-  if (what == "timestep" && narg == 5) {
-    const double h = CapsphUtil::positive(FLERR, mcmd, "h", arg[2], lmp, error);
-    const double c = CapsphUtil::positive(FLERR, mcmd, "c", arg[3], lmp, error);
-    const double factor = CapsphUtil::positive(FLERR, mcmd, "factor", arg[4], lmp, error);
-    // to the 15 digits that 'timestep ${dt}' passes on: v_dt is then the step the run takes
-    value = std::stod(fmt::format("{:.15g}", dt_cfl_rest(h, c, factor)));
-    formula = fmt::format("{} x 0.25 h/c (Eq. 3.21), h = {}, c = {}", factor, h, c);
-  } else if (what == "rest_density" && narg == 5) {
-    const double rho0 = CapsphUtil::positive(FLERR, mcmd, "rho0", arg[2], lmp, error);
-    const double L0 = CapsphUtil::positive(FLERR, mcmd, "L0", arg[3], lmp, error);
-    const double L0ref = CapsphUtil::positive(FLERR, mcmd, "L0ref", arg[4], lmp, error);
-    value = rest_density(rho0, L0, L0ref);
-    formula = fmt::format("rho0 (1 + 0.0104 / (L0/L0ref)), rho0 = {}, L0 = {}, L0ref = {}", rho0, L0, L0ref);
-  } else if (what == "etastar" && narg == 5) {
-    const double eta = CapsphUtil::positive(FLERR, mcmd, "eta", arg[2], lmp, error);
-    const double L0 = CapsphUtil::positive(FLERR, mcmd, "L0", arg[3], lmp, error);
-    const double Ls = CapsphUtil::nonneg(FLERR, mcmd, "slip length Ls", arg[4], lmp, error);
-    value = ivf_etastar(eta, L0, Ls);
-    formula = fmt::format("eta L0 / (L0 + 2 Ls) (Eq. 3.29), eta = {}, L0 = {}, Ls = {}", eta, L0, Ls);
-  } else if (what == "poiseuille_force" && narg == 5) {
-    const double nu = CapsphUtil::positive(FLERR, mcmd, "nu", arg[2], lmp, error);
-    const double umax = CapsphUtil::nonneg(FLERR, mcmd, "umax", arg[3], lmp, error);
-    const double W = CapsphUtil::positive(FLERR, mcmd, "W", arg[4], lmp, error);
-    value = poiseuille_body_force(nu, umax, W);
-    formula = fmt::format("8 nu umax / W^2 (plane Poiseuille), nu = {}, umax = {}, W = {}", nu, umax, W);
-  } else {
-    error->all(FLERR, "Illegal {} command '{}': {}", mcmd, what, usage);
+  const Quantity *quantity = nullptr;
+  for (const Quantity &qty : QUANTITIES)
+    if (what == qty.what && narg == 5) quantity = &qty;
+  if (!quantity) error->all(FLERR, "Illegal {} command '{}': {}", mcmd, what, usage);
+  double a[3];
+  std::string formula = quantity->formula;
+  for (int k = 0; k < 3; k++) {
+    const char *argname = quantity->args[k];
+    a[k] = quantity->zero_ok[k] ? CapsphUtil::nonneg(FLERR, mcmd, argname, arg[2 + k], lmp, error)
+                                : CapsphUtil::positive(FLERR, mcmd, argname, arg[2 + k], lmp, error);
+    formula += fmt::format(", {} = {}", argname, a[k]);
   }
+  const double value = quantity->value(a[0], a[1], a[2]);
   // an internal-style variable holds the double itself (an equal-style one would re-parse a
   // printed number, which LAMMPS's formula reader does not always round back exactly)
   Variable *var = input->variable;

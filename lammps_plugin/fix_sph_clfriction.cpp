@@ -63,7 +63,7 @@ static const char fcmd[] = "fix sph/clfriction";
 FixCapsphCLFriction::FixCapsphCLFriction(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), zeta(0.0), reach(4.0), qmin(0.05), tangential(1), solid_group(-1),
     solid_groupbit(0), L0(0.0), R(0.0), list(nullptr), peratom(nullptr), q(nullptr),
-    ssum(nullptr), nmax(0), sums_current(0)
+    nmax(0), sums_current(0)
 {
   const char usage[] = "expected fix ID group sph/clfriction zeta <zeta> solid <group> [reach f] "
                        "[floor qmin] [tangential yes|no]";
@@ -101,7 +101,6 @@ FixCapsphCLFriction::~FixCapsphCLFriction()
 {
   memory->destroy(peratom);
   memory->destroy(q);
-  memory->destroy(ssum);
 }
 
 int FixCapsphCLFriction::setmask() { return POST_FORCE; }
@@ -156,10 +155,8 @@ void FixCapsphCLFriction::grow()
   nmax = atom->nmax;
   memory->destroy(peratom);
   memory->destroy(q);
-  memory->destroy(ssum);
   memory->create(peratom, nmax, 2, "sph/clfriction:peratom");
   memory->create(q, nmax, "sph/clfriction:q");
-  memory->create(ssum, nmax, "sph/clfriction:ssum");
   array_atom = peratom;
 }
 
@@ -209,7 +206,6 @@ void FixCapsphCLFriction::post_force(int)
       }
     }
     peratom[i][0] = 1.0 - vol;
-    ssum[i] = s;
     const double qi = s > 0.0 ? Vi * clf_line_density(glx, gly, gsx, gsy) : 0.0;
     q[i] = qi * qi;    // squared: the shares go to the peak, not to the disorder along the wall
   }
@@ -240,30 +236,20 @@ void FixCapsphCLFriction::post_force(int)
     }
     const double share = q[i] / (Q > qmin * qmin ? Q : qmin * qmin);
     const double m = mass_of(i), kick = dt * force->ftm2v / m;
-    // the relative velocity now, and where the other forces so far would take it in a step
-    double dvx = v[i][0] - vsx / ws, dvy = v[i][1] - vsy / ws;
-    double pvx = dvx + kick * f[i][0], pvy = dvy + kick * f[i][1];
-    const double nn = std::sqrt(nx * nx + ny * ny);
-    if (tangential && nn > 0.0) {
-      nx /= nn;
-      ny /= nn;
-      const double dn = dvx * nx + dvy * ny, pn = pvx * nx + pvy * ny;
-      dvx -= dn * nx;
-      dvy -= dn * ny;
-      pvx -= pn * nx;
-      pvy -= pn * ny;
-    }
-    // G = zeta a_i per metre of depth (LAMMPS 2d: per-metre forces), backward Euler
-    const double g = clf_drag_coefficient(zeta * share, dt, m);
-    const double fx = -g * pvx, fy = -g * pvy;
+    // where the relative velocity would go in a step under the other forces so far
+    const double pvx = v[i][0] - vsx / ws + kick * f[i][0], pvy = v[i][1] - vsy / ws + kick * f[i][1];
+    // G = zeta a_i per metre of depth (LAMMPS 2d: per-metre forces), backward Euler: g = G/(1 + x);
+    // the drag on the part of pv along the solid (ivf_force drops its part along n)
+    const double G = zeta * share, g = clf_drag_coefficient(G, dt, m);
+    double fx, fy, fz;
+    ivf_force(g, pvx, pvy, 0.0, nx, ny, 0.0, nx * nx + ny * ny, tangential != 0, fx, fy, fz);
     f[i][0] += fx;
     f[i][1] += fy;
     peratom[i][1] = share;
     sums[0] += fx;
     sums[1] += fy;
-    // the power against the velocity the step ends with, (pv)/(1 + x): never positive
-    const double end = 1.0 / (1.0 + zeta * share * dt / m);
-    sums[2] += (fx * pvx + fy * pvy) * end;
+    // the power against the velocity the step ends with, pv/(1 + x) = pv g/G: never positive
+    sums[2] += (fx * pvx + fy * pvy) * g / G;
     sums[3] += 1.0;
     sums[4] += share;
   }
@@ -289,4 +275,4 @@ void FixCapsphCLFriction::unpack_forward_comm(int n, int first, double *buf)
   for (int i = 0; i < n; i++) q[first + i] = buf[i];
 }
 
-double FixCapsphCLFriction::memory_usage() { return (double) nmax * 4 * sizeof(double); }
+double FixCapsphCLFriction::memory_usage() { return (double) nmax * 3 * sizeof(double); }

@@ -33,7 +33,6 @@ class FixCapsphCLFriction : public Fix {
   class NeighList *list;
   double **peratom;     // per atom: [0] vapour fraction phi, [1] share of a contact line
   double *q;            // per atom (local + ghost): the contact-line weight V_i |G_l x G_s|
-  double *ssum;         // per local atom: the solid weight sum s_i
   int nmax;
   double sums[5];       // friction force on the liquid (x, y), power, particles, shares (local)
   double sums_all[5];

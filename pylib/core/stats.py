@@ -185,6 +185,12 @@ class Steadiness:
         return dict(self.__dict__)
 
 
+def line_slope(t, x) -> float:
+    """The least-squares slope b of x = a + b t."""
+    tc = t - t.mean()
+    return float(tc @ (x - x.mean()) / (tc @ tc))
+
+
 def steadiness(t, x, z: float = 3.0, tolerance: float = 0.0) -> Steadiness:
     """Is ``x(t)`` steady over the window given?  Least-squares line x = a + b t; the slope's
     standard error from the residual scatter, times sqrt(2 tau_int) of the residuals for
@@ -201,7 +207,7 @@ def steadiness(t, x, z: float = 3.0, tolerance: float = 0.0) -> Steadiness:
     if n < 8 or np.ptp(t) == 0:
         raise ValueError(f"a steadiness test needs at least 8 finite samples over a time span, got {n}")
     tc = t - t.mean()
-    b = float(tc @ (x - x.mean()) / (tc @ tc))
+    b = line_slope(t, x)
     res = x - x.mean() - b * tc
     tau = autocorrelation_time(res)
     g = max(2.0 * tau, 1.0)                      # statistical inefficiency
@@ -283,8 +289,6 @@ def plateau_start(x, min_samples: int = 16, t=None, tolerance: float | None = No
     ok = np.ones(len(starts), bool)
     if tolerance is not None:
         for k in starts:
-            tc = tt[k:] - tt[k:].mean()
-            slope = float(tc @ (v[k:] - v[k:].mean()) / (tc @ tc))
-            ok[k] = abs(slope * np.ptp(tt[k:])) <= tolerance
+            ok[k] = abs(line_slope(tt[k:], v[k:]) * np.ptp(tt[k:])) <= tolerance
     pool = starts[ok] if ok.any() else starts
     return int(pool[np.argmax(n_eff[pool])])
