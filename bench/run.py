@@ -3,10 +3,15 @@ against our styles on the same particles, the same reach and the same steps, ser
 with mpirun -np 2; medians of repeats taken round-robin (every case once per round), so
 that the machine's drift hits all cases alike.
 
-Two scenes:
-  box  (bench/box.lmp)       a periodic 2D box of liquid: no surface, no walls;
-  mix  (bench/tube_mix.lmp)  the tube's mix at L0 = 2.5e-5 m: liquid between two walls on a
-                             moving substrate, lattices + skins, gravity, the IVF on.
+Three scenes:
+  box     (bench/box.lmp)          a periodic 2D box of liquid: no surface, no walls;
+  mix     (bench/tube_mix.lmp)     the tube's mix at L0 = 2.5e-5 m: liquid between two walls on
+                                   a moving substrate, lattices + skins, gravity, the IVF on,
+                                   from a fresh lattice: the meniscus forms (many list builds);
+  settled (bench/tube_settled.lmp) the tube itself (inputs/tube.in) at L0 = 2.5e-5 m from its
+                                   equilibrium, the substrate moving: the production regime.
+                                   The equilibrium is written once (~2 min on one core) into
+                                   bench/.settled/ and reused.
 
     .venv/bin/python bench/run.py                 # the full table (~6 min)
     .venv/bin/python bench/run.py --smoke         # a few steps, to check the harness
@@ -29,7 +34,12 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLUGIN = os.path.join(ROOT, "build", "capsph.so")
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
-DECKS = {"box": os.path.join(ROOT, "bench", "box.lmp"), "mix": os.path.join(ROOT, "bench", "tube_mix.lmp")}
+DECKS = {"box": os.path.join(ROOT, "bench", "box.lmp"), "mix": os.path.join(ROOT, "bench", "tube_mix.lmp"),
+         "settled": os.path.join(ROOT, "bench", "tube_settled.lmp")}
+SETTLED_DIR = os.path.join(ROOT, "bench", ".settled")
+#: steps per case as a multiple of --steps: the settled tube is small (8 648 particles), so
+#: that its timed loop is as long as the others' (~1-2 s serial)
+STEP_FACTOR = {"settled": 5}
 
 # (label, scene, model, reach in L0): equal reach pairs the baseline with each of our models
 CASES = [
@@ -43,7 +53,27 @@ CASES = [
     ("tube mix: taitwater (LAMMPS), reach 9 L0", "mix", "taitwater", 9.0),
     ("tube mix: hybrid/overlay tait + ipf + wall + ivf", "mix", "hybrid", 9.0),
     ("tube mix: sph/capillary (one pass)", "mix", "capillary", 9.0),
+    ("settled tube: taitwater (LAMMPS), reach 9 L0", "settled", "taitwater", 9.0),
+    ("settled tube: sph/capillary (one pass)", "settled", "capillary", 9.0),
 ]
+
+
+def settled_state(L0: float, tequil: float) -> str:
+    """The tube's equilibrium at L0 (inputs/tube.in, stage 1 only), written once into
+    bench/.settled/ and reused; its path."""
+    path = os.path.join(SETTLED_DIR, f"tube_L{L0:g}_t{tequil:g}.restart")
+    if os.path.exists(path):
+        return path
+    os.makedirs(SETTLED_DIR, exist_ok=True)
+    print(f"writing the settled tube (inputs/tube.in, L0 = {L0:g} m, {tequil * 1e3:g} ms of equilibration) "
+          f"into {path} ...", flush=True)
+    cmd = ["lmp", "-in", os.path.join(ROOT, "inputs", "tube.in"), "-log", "none", "-var", "plugin", PLUGIN,
+           "-var", "L0", str(L0), "-var", "tequil", str(tequil), "-var", "tdamp", str(2.0 * tequil / 3.0),
+           "-var", "stop_after_equil", "yes", "-var", "out", SETTLED_DIR, "-var", "equil", path]
+    out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=ENV)
+    if out.returncode != 0 or not os.path.exists(path):
+        raise RuntimeError(f"the settled tube was not written by {' '.join(cmd)}:\n{out.stdout[-2000:]}")
+    return path
 
 
 def run_once(scene, model, reach, size, steps, nprocs):
@@ -51,8 +81,10 @@ def run_once(scene, model, reach, size, steps, nprocs):
            "-var", "steps", str(steps)]
     if scene == "box":
         cmd += ["-var", "reach", str(reach), "-var", "N", str(size["N"])]
-    else:
+    elif scene == "mix":
         cmd += ["-var", "NX", str(size["NX"]), "-var", "NY", str(size["NY"])]
+    else:
+        cmd += ["-var", "settled", size["settled"], "-var", "L0", str(size["L0_settled"])]
     if nprocs > 1:
         cmd = ["mpirun", "-np", str(nprocs)] + cmd
     out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=ENV).stdout
@@ -70,6 +102,10 @@ def run_once(scene, model, reach, size, steps, nprocs):
             "neigh_time": float(neighf[-1]) if neighf else float("nan")}
 
 
+def atoms_of(rows, scene: str) -> int:
+    return next(r["atoms"] for r in rows if r["scene"] == scene)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--smoke", action="store_true", help="tiny scenes, few steps, one repeat")
@@ -82,12 +118,13 @@ def main(argv=None):
     a = p.parse_args(argv)
     if a.smoke:
         a.n, a.nx, a.ny, a.steps, a.repeats = 40, 20, 20, 5, 1
-    size = {"N": a.n, "NX": a.nx, "NY": a.ny}
+    L0s, tequil = (1e-4, 0.002) if a.smoke else (2.5e-5, 0.015)
+    size = {"N": a.n, "NX": a.nx, "NY": a.ny, "L0_settled": L0s, "settled": settled_state(L0s, tequil)}
     samples = {}
     for rep in range(a.repeats):
         for nprocs in (1, 2):
             for label, scene, model, reach in CASES:
-                r = run_once(scene, model, reach, size, a.steps, nprocs)
+                r = run_once(scene, model, reach, size, a.steps * STEP_FACTOR.get(scene, 1), nprocs)
                 samples.setdefault((nprocs, label), []).append(r)
                 print(f"round {rep + 1}  np {nprocs}  {label:60s} {r['time']:8.3f} s", flush=True)
     rows = []
@@ -130,8 +167,9 @@ def main(argv=None):
         ("time vs LAMMPS sph/taitwater at equal reach", lambda r: f"{r['time_vs_baseline']:.2f}"),
         ("parallel efficiency", lambda r: f"{r['parallel_efficiency']:.2f}"),
         ("list builds", lambda r: f"{r['neigh_builds']}"), ("spread", lambda r: f"{r['spread']:.2f}")],
-        title=f"# capsph benchmark ({a.steps} steps, median of {a.repeats} rounds; box {rows[0]['atoms']} "
-              f"particles, tube mix {rows[-1]['atoms']})")
+        title=f"# capsph benchmark ({a.steps} steps, the settled tube {a.steps * STEP_FACTOR['settled']}; "
+              f"median of {a.repeats} rounds; box {rows[0]['atoms']} "
+              f"particles, tube mix {atoms_of(rows, 'mix')}, settled tube {atoms_of(rows, 'settled')})")
     print(f"wrote {os.path.join(a.out, tag + 'results.md')}")
     return 0
 

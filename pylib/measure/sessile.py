@@ -25,6 +25,16 @@ several degrees low.  Such a frame gets no circle angle (NaN, with the reason in
 :class:`pylib.io.EmptySelectionError` with the reason and the area estimate
 (``--skip-layers`` lowers the layers left out, at the cost of fitting the distorted ones).
 
+**precursor film** (``film_fraction``, ``film_reach``): the liquid particles within
+``film_height`` spacings of the plate and more than ``film_margin`` spacings outside the
+cap's contact points (the circle's; the area estimate's base without a circle), counted
+over all the liquid, detached particles included: the fraction of the liquid's particles
+they are, and how far past the nearer contact point the farthest lies (m; 0 without a
+film).  On a substrate that wets its first layer completely the cap keeps a finite angle
+while a monolayer runs out over the plate (docs/calibration.md); the film also widens the
+area estimate's base, so ``theta_area`` reads low there.  Synthetic caps with and without
+films: tests/unit/test_sessile_film.py.
+
 On synthetic caps (tests/unit/test_pylib_thin_drops.py: 20-150 deg, 40-200 particles
 across, jitter up to 0.2 L0, several seeds) both estimates are within 2 deg wherever the
 circle is not refused.
@@ -124,6 +134,22 @@ def _no_circle(pts, rise, skip_layers, min_rise) -> dict:
     return out
 
 
+def precursor_film(xy, plate_top: float, spacing: float, x_left: float, x_right: float,
+                   height: float = 2.0, margin: float = 2.0) -> dict:
+    """The liquid beyond a cap's contact points ``x_left`` < ``x_right`` in the first
+    ``height`` spacings above the plate (module doc): ``film_fraction`` (of the particles in
+    ``xy``, all the liquid) and ``film_reach`` (m past the nearer contact point; 0 if none;
+    NaN when the contact points are)."""
+    xy = np.asarray(xy, dtype=float)[:, :2]
+    if not (math.isfinite(x_left) and math.isfinite(x_right)) or len(xy) == 0:
+        return {"film_fraction": float("nan"), "film_reach": float("nan")}
+    low = xy[:, 1] < plate_top + height * spacing
+    beyond = np.maximum(x_left - xy[:, 0], xy[:, 0] - x_right)      # > 0 outside the base
+    film = low & (beyond > margin * spacing)
+    return {"film_fraction": float(film.sum()) / len(xy),
+            "film_reach": float(beyond[film].max()) if film.any() else 0.0}
+
+
 def sessile_angles(xy, area, plate_top: float, spacing: float, skip_layers: float = 3,
                    min_rise: float = MIN_RISE) -> dict:
     """Both estimates of a drop's angle (degrees): ``theta`` (circle, NaN when refused,
@@ -151,9 +177,10 @@ class SessileContactAngle(DumpAnalysis):
     refused), ``sigma_theta`` (from the fit covariance), ``theta_left``, ``theta_right``,
     ``theta_mean``, ``theta_diff``, ``R``, ``xc``, ``yc``, ``x_left``, ``x_right``
     (contact points), ``rms``, ``n_surface``, ``rise`` (spacings the surface rises above
-    the skipped layers), ``theta_area``, ``base_width``, ``area``; ``summary``: time
+    the skipped layers), ``theta_area``, ``base_width``, ``area``, ``film_fraction``,
+    ``film_reach`` (the precursor film, module doc); ``summary``: time
     averages over the frames at t >= ``t_start`` (``theta``, ``theta_err`` = standard
-    error, ``theta_std``, the same for left/right/mean/diff and ``theta_area``),
+    error, ``theta_std``, the same for left/right/mean/diff, ``theta_area`` and the film),
     ``theta_note`` for refused frames, and ``converged`` (spread of the last ``n_last``
     frames within ``atol_deg``)."""
     scene = "sessile"
@@ -162,7 +189,7 @@ class SessileContactAngle(DumpAnalysis):
     optional_columns = ("c_rho",)
     series = ("time", "step", "theta", "sigma_theta", "theta_left", "theta_right", "theta_mean",
               "theta_diff", "R", "xc", "yc", "x_left", "x_right", "rms", "n_surface", "rise",
-              "theta_area", "base_width", "area")
+              "theta_area", "base_width", "area", "film_fraction", "film_reach")
 
     def __init__(self, dump, t_start: float = 0.0, skip_layers=None, min_rise: float = MIN_RISE,
                  link: float = 1.5, n_last: int = 5, atol_deg: float = 2.0, meta=None,
@@ -194,6 +221,10 @@ class SessileContactAngle(DumpAnalysis):
         drop = liq.select(geometry.largest_cluster(liq.x, self.link * self.L0))
         solid = frame.of_types(self.solid_types).x[:, :2] if self.solid_types else None
         a = sessile_angles(drop.x, self.areas(drop), self.plate_top, self.L0, self.skip_layers, self.min_rise)
+        xl, xr = a["x_left"], a["x_right"]
+        if not (math.isfinite(xl) and math.isfinite(xr)):       # no circle: the area estimate's base
+            xl, xr = a["x_base"] - 0.5 * a["base_width"], a["x_base"] + 0.5 * a["base_width"]
+        a.update(precursor_film(liq.x, self.plate_top, self.L0, xl, xr))
         a.update(time=frame.time, step=frame.step)
         for k in self.series:
             self._rows[k].append(a[k])
@@ -214,7 +245,8 @@ class SessileContactAngle(DumpAnalysis):
             raise io.EmptySelectionError(f"{self.dump_path}: no frame at t >= t_start = {self.t_start} s")
         s = {"n_frames": int(sel.sum()), "t_start": self.t_start, "plate_top": self.plate_top,
              "skip_layers": self.skip_layers}
-        for k in ("theta", "theta_left", "theta_right", "theta_mean", "theta_diff", "theta_area"):
+        for k in ("theta", "theta_left", "theta_right", "theta_mean", "theta_diff", "theta_area",
+                  "film_fraction", "film_reach"):
             s.update(window_summary(r[k][sel], k))
         if s["n_frames"] == 1 and np.isfinite(r.sigma_theta[sel][0]):   # one frame: the fit's own error
             s["theta_err"] = float(r.sigma_theta[sel][0])

@@ -33,7 +33,9 @@ def write(a, outdir: str) -> dict:
     ax.axhline(a.plate_top * plots.MM, color="k", lw=0.8)
     ax.axhline((a.plate_top + a.skip_layers * a.L0) * plots.MM, color="0.6", lw=0.6, ls=":",
                label=f"{a.skip_layers:g} layers left out")
-    ax.set_title(f"area/base estimate {res.theta_area[-1]:.1f} deg", fontsize=9)
+    film = res.film_fraction[-1]
+    ax.set_title(f"area/base estimate {res.theta_area[-1]:.1f} deg"
+                 + (f"; precursor film {100 * film:.0f}% of the particles" if film > 0 else ""), fontsize=9)
     ax.legend(fontsize=8)
     files["fit_png"] = plots.save(fig, f"{outdir}/sessile_fit.png")
     return files
@@ -42,6 +44,10 @@ def write(a, outdir: str) -> dict:
 def summary_line(a) -> str:
     s = a.results.summary
     refused = f", {s['n_refused']} frame(s) without a circle (thin drop)" if s["n_refused"] else ""
+    film = s.get("film_fraction", float("nan"))
+    if film > 0:
+        refused += (f"; a precursor film: {100 * film:.1f}% of the particles, out to "
+                    f"{s['film_reach'] * 1e3:.2f} mm past the contact points")
     return (f"sessile: theta = {s['theta']:.2f} +- {s['theta_err']:.2g} deg (circle; left "
             f"{s['theta_left']:.2f}, right {s['theta_right']:.2f}, diff {s['theta_diff']:.2g}), "
             f"area/base {s['theta_area']:.2f} deg, over {s['n_frames']} frames{refused}"

@@ -25,7 +25,7 @@ from .calibrate import TABLES, interpolate, read_table
 
 
 #: the sessile calibration of today's (energy-consistent) wall, and of the earlier one
-CURRENT_WALL_TABLE, OLD_WALL_TABLE = "theta_vs_alpha2_wall2.csv", "theta_vs_alpha2.csv"
+CURRENT_WALL_TABLE, OLD_WALL_TABLE = "theta_vs_alpha2.csv", "theta_vs_alpha2_oldwall.csv"
 
 
 def angle_of(alpha2: float, table: str = CURRENT_WALL_TABLE) -> float:

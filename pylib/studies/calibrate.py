@@ -9,7 +9,11 @@ The tables are measured, not assumed (docs/calibration.md):
   alpha1, sweep ``cal_gamma``; gamma is linear in alpha1 (Sec. 4.3, Fig. 4.7);
 - ``theta_vs_alpha2.csv``: static angle of a sessile drop against alpha2 at alpha1 =
   5.42e-4 J, sweep ``cal_theta`` (Sec. 4.4, Fig. 4.9); the angle depends on alpha2/alpha1,
-  so for another alpha1 the alpha2 found is scaled by alpha1 / 5.42e-4 J;
+  so for another alpha1 the alpha2 found is scaled by alpha1 / 5.42e-4 J.  Only the rows
+  without a precursor film (``film_fraction`` <= FILM_MAX) are inverted: past them the first
+  liquid layer wets the plate completely and runs out over it while the cap's angle stays
+  at ~65 deg, so a lower angle is refused with that reason (docs/calibration.md).  The
+  earlier wall's table is ``theta_vs_alpha2_oldwall.csv`` (kept for the old studies' labels);
 - ``eta_vs_av.csv``: viscosity from Poiseuille flow against the artificial-viscosity
   alpha, sweep ``cal_eta`` (Sec. 4.2): ``eta`` is the bulk viscosity from the curvature of
   the velocity profile (independent of wall slip); ``eta_eq42`` the thesis's Eq. 4.2 from
@@ -34,6 +38,7 @@ from ..report import plots
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 TABLES = os.path.join(ROOT, "docs", "data", "calibration")
 ALPHA1_REF = 5.42e-4
+FILM_MAX = 0.02     # the largest share of the drop's particles in a precursor film of an invertible row
 
 
 class OutOfRangeError(ValueError):
@@ -67,10 +72,22 @@ def alpha1_for(gamma: float, tables: str = TABLES, extrapolate: bool = False) ->
 def alpha2_for(theta: float, alpha1: float = ALPHA1_REF, tables: str = TABLES,
                extrapolate: bool = False) -> dict:
     """alpha2 (J) for a static contact angle theta (deg); the table is at alpha1 = 5.42e-4 J
-    and the angle depends on alpha2 / alpha1, so the result is scaled by alpha1 / 5.42e-4."""
+    and the angle depends on alpha2 / alpha1, so the result is scaled by alpha1 / 5.42e-4.
+    Only the rows without a precursor film are inverted (module doc): an angle below theirs
+    is refused with that reason (``extrapolate`` extends the end segment anyway)."""
     t = read_table(os.path.join(tables, "theta_vs_alpha2.csv"))
-    order = np.argsort(t["theta"])
-    th, a2 = t["theta"][order], t["alpha2"][order]
+    usable = t["film_fraction"] <= FILM_MAX if "film_fraction" in t else np.ones(len(t["theta"]), bool)
+    th, a2 = t["theta"][usable], t["alpha2"][usable]
+    order = np.argsort(th)
+    th, a2 = th[order], a2[order]
+    if theta < th.min() and not usable.all() and not extrapolate:
+        first = t["alpha2"][~usable].min()
+        raise OutOfRangeError(
+            f"theta = {theta:g} deg is below {th.min():.1f} deg, the lowest angle of the calibration "
+            f"without a precursor film: from alpha2 = {first:g} J on the first liquid layer wets the "
+            f"plate completely and runs out over it while the cap stays at "
+            f"{t['theta'][~usable].min():.0f}-{t['theta'][~usable].max():.0f} deg "
+            "(docs/calibration.md, 'precursor film'); --extrapolate extends the table anyway")
     out = _check(theta, th.min(), th.max(), "theta", extrapolate)
     value = interpolate(theta, th, a2)
     return {"alpha2": value * alpha1 / ALPHA1_REF, "alpha2_at_ref": value, "extrapolated": out}
@@ -149,17 +166,35 @@ def collect(sweeps: str = os.path.join(ROOT, "runs", "sweeps"), out: str = TABLE
     ax.legend(fontsize=8)
     files["eta_png"] = plots.save(fig, os.path.join(out, "eta_vs_av.png"))
 
+    files.update(collect_theta(sweeps, out))
+    return files
+
+
+def collect_theta(sweeps: str, out: str = TABLES) -> dict:
+    """The sessile table (``theta_vs_alpha2.csv``, with the area/base estimate and the
+    precursor film where the runs have them) and its plot, from the ``cal_theta`` sweep."""
+    files = {}
     s = sorted(_results(sweeps, "cal_theta"), key=lambda r: float(r["alpha2"]))
     s = [r for r in s if r.get("theta") not in (None, "", "nan")]
     cols = {"alpha2": [float(r["alpha2"]) for r in s], "theta": [float(r["theta"]) for r in s],
             "theta_err": [float(r["theta_err"]) for r in s], "theta_std": [float(r["theta_std"]) for r in s]}
+    # the area/base estimate and the precursor film (pylib.measure.sessile), where the runs have them
+    for k in ("theta_area", "film_fraction", "film_reach"):
+        if all(r.get(k) not in (None, "") for r in s):
+            cols[k] = [float(r[k]) for r in s]
     files["theta"] = write_csv(os.path.join(out, "theta_vs_alpha2.csv"), cols, digits=6)
     fig, ax = plots.figure()
     ax.errorbar(np.array(cols["alpha2"]) * 1e4, cols["theta"], yerr=cols["theta_std"], fmt="o-", label="sessile drop")
+    if "theta_area" in cols:
+        ax.plot(np.array(cols["alpha2"]) * 1e4, cols["theta_area"], "s--", ms=3, label="area/base estimate")
     ax.axvline(5.69, color="C3", lw=0.6, ls=":", label="Table 3.1 alpha2")
     ax.set_xlabel("alpha2 [1e-4 J]")
     ax.set_ylabel("static contact angle [deg]")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="lower left")
+    if "film_fraction" in cols:
+        twin = ax.twinx()
+        twin.plot(np.array(cols["alpha2"]) * 1e4, 100 * np.array(cols["film_fraction"]), "^:", color="C2")
+        twin.set_ylabel("precursor film [% of the particles]", color="C2")
     files["theta_png"] = plots.save(fig, os.path.join(out, "theta_vs_alpha2.png"))
     return files
 

@@ -18,18 +18,19 @@ def test_benchmark_smoke_writes_its_table(tmp_path):
     subprocess.run([sys.executable, "bench/run.py", "--smoke", "--out", str(tmp_path)], cwd=ROOT,
                    check=True, env=env, capture_output=True, timeout=600)
     rows = list(csv.DictReader(open(tmp_path / "smoke_results.csv")))
-    assert len(rows) == 20                                      # 10 cases x (1, 2 ranks)
+    assert len(rows) == 24                                      # 12 cases x (1, 2 ranks)
     assert {r["ranks"] for r in rows} == {"1", "2"}
-    assert {r["scene"] for r in rows} == {"box", "mix"}
+    assert {r["scene"] for r in rows} == {"box", "mix", "settled"}
     for r in rows:
         assert float(r["particle_steps_per_s"]) > 0 and math.isfinite(float(r["time_vs_baseline"]))
-        assert int(r["atoms"]) == (1600 if r["scene"] == "box" else int(rows[-1]["atoms"]))
+    assert {int(r["atoms"]) for r in rows if r["scene"] == "box"} == {1600}
     # every model of a scene runs on the same particles and (at equal reach) the same pairs
-    mix = [r for r in rows if r["scene"] == "mix"]
-    assert len({r["atoms"] for r in mix}) == 1 and int(mix[0]["atoms"]) > 400
+    for scene in ("mix", "settled"):
+        rs = [r for r in rows if r["scene"] == scene]
+        assert len({r["atoms"] for r in rs}) == 1 and int(rs[0]["atoms"]) > 400, scene
     base = [r for r in rows if r["model"] == "taitwater"]
     assert all(float(r["time_vs_baseline"]) == 1.0 for r in base)
-    assert (tmp_path / "smoke_results.md").read_text().count("\n| ") >= 20
+    assert (tmp_path / "smoke_results.md").read_text().count("\n| ") >= 24
 
 
 def test_accuracy_smoke_writes_its_table(tmp_path):

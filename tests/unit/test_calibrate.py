@@ -17,15 +17,25 @@ def test_tables_hold_the_thesis_facts():
     """The measured tables say what MODEL.md's calibration conditions require: gamma is
     linear in alpha1 (r^2 > 0.999) and close to 0.28 N/m at alpha1 = 5.42e-4 J (2%); the
     angle falls monotonically with alpha2 from hydrophobic (> 150 deg) to hydrophilic
-    (< 45 deg); the viscosity rises monotonically with av and 0.04 Pa s lies inside."""
+    (< 45 deg on the earlier wall; today's wall: down to 74 deg without a precursor film,
+    then a film takes more than a tenth of the drop while the cap stays above 64 deg); the
+    viscosity rises monotonically with av and 0.04 Pa s lies inside."""
     g = calibrate.read_table(os.path.join(calibrate.TABLES, "gamma_vs_alpha1.csv"))
     f = fit_linear(g["alpha1"], g["gamma"])
     assert f.r2 > 0.999
     assert f.slope * 5.42e-4 + f.intercept == pytest.approx(0.28, rel=0.02)
+    old = calibrate.read_table(os.path.join(calibrate.TABLES, "theta_vs_alpha2_oldwall.csv"))
+    order = np.argsort(old["alpha2"])
+    assert np.all(np.diff(old["theta"][order]) < 0)
+    assert old["theta"].max() > 150 and old["theta"].min() < 45
     t = calibrate.read_table(os.path.join(calibrate.TABLES, "theta_vs_alpha2.csv"))
-    order = np.argsort(t["alpha2"])
-    assert np.all(np.diff(t["theta"][order]) < 0)
-    assert t["theta"].max() > 150 and t["theta"].min() < 45
+    clear = t["film_fraction"] <= calibrate.FILM_MAX
+    order = np.argsort(t["alpha2"][clear])
+    assert np.all(np.diff(t["theta"][clear][order]) < 0)
+    assert t["theta"][clear].max() > 150 and t["theta"][clear].min() < 75
+    film = t["alpha2"] >= 5.5e-4
+    assert film.any() and np.all(t["film_fraction"][film] > 0.1) and np.all(~clear[film])
+    assert np.all(t["theta"][film] > 64.0)
     e = calibrate.read_table(os.path.join(calibrate.TABLES, "eta_vs_av.csv"))
     order = np.argsort(e["av"])
     assert np.all(np.diff(e["eta"][order]) > 0)
@@ -40,15 +50,22 @@ def test_identification_inverts_the_tables():
     av = calibrate.av_for(0.04)["av"]
     assert calibrate.eta_for(av) == pytest.approx(0.04, rel=1e-9)
     assert av == pytest.approx(0.225, rel=0.03)       # inputs/include/setup/model.lmp
-    a2 = calibrate.alpha2_for(65.0)["alpha2"]
-    assert 4.5e-4 < a2 < 5.0e-4
+    a2 = calibrate.alpha2_for(85.0)["alpha2"]
+    assert 4.45e-4 < a2 < 4.55e-4
     # another alpha1: the angle depends on alpha2/alpha1 only, so alpha2 scales with it
-    assert calibrate.alpha2_for(65.0, alpha1=2 * 5.42e-4)["alpha2"] == pytest.approx(2 * a2, rel=1e-12)
+    assert calibrate.alpha2_for(85.0, alpha1=2 * 5.42e-4)["alpha2"] == pytest.approx(2 * a2, rel=1e-12)
 
 
 def test_targets_outside_the_calibrated_range_are_refused():
     with pytest.raises(calibrate.OutOfRangeError, match="outside the calibrated range"):
-        calibrate.alpha2_for(5.0)
+        calibrate.alpha2_for(175.0)
+    # below the film-free rows: refused with the reason, the lowest film-free angle and the
+    # alpha2 where the film starts (docs/calibration.md)
+    for theta in (65.0, 40.0, 5.0):
+        with pytest.raises(calibrate.OutOfRangeError, match="precursor film") as err:
+            calibrate.alpha2_for(theta)
+        assert "74.0 deg" in str(err.value) and "0.00055 J" in str(err.value)
+    assert calibrate.alpha2_for(65.0, extrapolate=True)["extrapolated"]
     with pytest.raises(calibrate.OutOfRangeError):
         calibrate.av_for(1.0)
     assert calibrate.av_for(1.0, extrapolate=True)["extrapolated"]

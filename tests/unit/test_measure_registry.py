@@ -55,12 +55,12 @@ def test_the_cli_and_analyse_give_the_same_numbers(tmp_path):
 
 
 def test_calibrate_is_a_sub_command_and_the_old_module_path_an_alias():
-    new = subprocess.run([sys.executable, "-m", "pylib", "calibrate", "--theta", "65"], cwd=ROOT,
+    new = subprocess.run([sys.executable, "-m", "pylib", "calibrate", "--theta", "85"], cwd=ROOT,
                          capture_output=True, text=True)
-    old = subprocess.run([sys.executable, "-m", "pylib.calibrate", "--theta", "65"], cwd=ROOT,
+    old = subprocess.run([sys.executable, "-m", "pylib.calibrate", "--theta", "85"], cwd=ROOT,
                          capture_output=True, text=True)
     assert new.returncode == old.returncode == 0, new.stderr + old.stderr
     assert new.stdout == old.stdout and "deck variables: -var alpha2" in new.stdout
-    bad = subprocess.run([sys.executable, "-m", "pylib", "calibrate", "--theta", "5"], cwd=ROOT,
+    bad = subprocess.run([sys.executable, "-m", "pylib", "calibrate", "--theta", "175"], cwd=ROOT,
                          capture_output=True, text=True)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "outside the calibrated range" in bad.stderr
