@@ -11,7 +11,8 @@ Three scenes:
   settled (bench/tube_settled.lmp) the tube itself (inputs/tube.in) at L0 = 2.5e-5 m from its
                                    equilibrium, the substrate moving: the production regime.
                                    The equilibrium is written once (~2 min on one core) into
-                                   bench/.settled/ and reused.
+                                   bench/.settled/ and reused while the decks and the plugin
+                                   are unchanged.
 
     .venv/bin/python bench/run.py                 # the full table (~6 min)
     .venv/bin/python bench/run.py --smoke         # a few steps, to check the harness
@@ -22,6 +23,8 @@ absolute numbers depend on the machine and its load).  Not a test: the machine i
 from __future__ import annotations
 
 import argparse
+import glob
+import hashlib
 import os
 import re
 import statistics
@@ -60,8 +63,14 @@ CASES = [
 
 def settled_state(L0: float, tequil: float) -> str:
     """The tube's equilibrium at L0 (inputs/tube.in, stage 1 only), written once into
-    bench/.settled/ and reused; its path."""
-    path = os.path.join(SETTLED_DIR, f"tube_L{L0:g}_t{tequil:g}.restart")
+    bench/.settled/ and reused while the decks and the plugin it came from are unchanged (their
+    digest is in the file's name); its path."""
+    digest = hashlib.sha1()
+    for part in [PLUGIN] + sorted(glob.glob(os.path.join(ROOT, "inputs", "include", "*", "*.lmp"))) + \
+            [os.path.join(ROOT, "inputs", "tube.in")]:
+        with open(part, "rb") as fh:
+            digest.update(fh.read())
+    path = os.path.join(SETTLED_DIR, f"tube_L{L0:g}_t{tequil:g}_{digest.hexdigest()[:10]}.restart")
     if os.path.exists(path):
         return path
     os.makedirs(SETTLED_DIR, exist_ok=True)

@@ -64,7 +64,7 @@ def test_targets_outside_the_calibrated_range_are_refused():
     for theta in (65.0, 40.0, 5.0):
         with pytest.raises(calibrate.OutOfRangeError, match="precursor film") as err:
             calibrate.alpha2_for(theta)
-        assert "74.0 deg" in str(err.value) and "0.00055 J" in str(err.value)
+        assert "74.0 deg" in str(err.value) and "0.000525 J" in str(err.value)
     assert calibrate.alpha2_for(65.0, extrapolate=True)["extrapolated"]
     with pytest.raises(calibrate.OutOfRangeError):
         calibrate.av_for(1.0)
