@@ -4,7 +4,7 @@
     python -m pylib tube-table ROOT                the angle-vs-Ca table of a set of tube runs
     python -m pylib slip-table ROOT                the IVF's slip length from a set of channel runs
     python -m pylib bridge-table ROOT              the rupture and transfer table of bridge runs
-    python -m pylib calibrate --theta 40 ...       the model constants for a target fluid
+    python -m pylib calibrate --theta 85 ...       the model constants for a target fluid
     python -m pylib sweep DEFINITION [options]     a set of deck cases (docs/sweeps.md)
 
 A scene sub-command reads ``RUN_DIR/<scene>.dump`` (or ``--dump``) and ``RUN_DIR/meta.json``,

@@ -1,6 +1,6 @@
 """Parameter identification (thesis Chapter 4): the model constants for a target fluid.
 
-    python -m pylib calibrate --gamma 0.28 --theta 65 --eta 0.04
+    python -m pylib calibrate --gamma 0.28 --theta 85 --eta 0.04
     python -m pylib calibrate --collect            # rebuild the tables from the sweeps
 
 The tables are measured, not assumed (docs/calibration.md):
