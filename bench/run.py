@@ -41,8 +41,8 @@ DECKS = {"box": os.path.join(ROOT, "bench", "box.lmp"), "mix": os.path.join(ROOT
          "settled": os.path.join(ROOT, "bench", "tube_settled.lmp")}
 SETTLED_DIR = os.path.join(ROOT, "bench", ".settled")
 #: steps per case as a multiple of --steps: the settled tube is small (8 648 particles), so
-#: that its timed loop is as long as the others' (~1-2 s serial)
-STEP_FACTOR = {"settled": 5}
+#: that its timed loop is long enough to time on two ranks (~3.5 s serial)
+STEP_FACTOR = {"settled": 10}
 
 # (label, scene, model, reach in L0): equal reach pairs the baseline with each of our models
 CASES = [
