@@ -25,9 +25,9 @@ several degrees low.  Such a frame gets no circle angle (NaN, with the reason in
 :class:`pylib.io.EmptySelectionError` with the reason and the area estimate
 (``--skip-layers`` lowers the layers left out, at the cost of fitting the distorted ones).
 
-**precursor film** (``film_fraction``, ``film_reach``): the liquid particles within
-``film_height`` spacings of the plate and more than ``film_margin`` spacings outside the
-cap's contact points (the circle's; the area estimate's base without a circle), counted
+**precursor film** (``film_fraction``, ``film_reach``; :func:`precursor_film`): the liquid
+particles within ``height`` (2) spacings of the plate and more than ``margin`` (2) spacings
+outside the cap's contact points (the circle's; the area estimate's base without a circle), counted
 over all the liquid, detached particles included: the fraction of the liquid's particles
 they are, and how far past the nearer contact point the farthest lies (m; 0 without a
 film).  On a substrate that wets its first layer completely the cap keeps a finite angle
