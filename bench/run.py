@@ -1,7 +1,9 @@
 """capsph benchmark: time per particle-step of LAMMPS's own SPH (sph/taitwater + fix sph)
 against our styles on the same particles, the same reach and the same steps, serial and
-with mpirun -np 2; medians of repeats taken round-robin (every case once per round), so
-that the machine's drift hits all cases alike.
+with mpirun -np 2.  Every case runs once per round, its serial and two-rank runs back to
+back; the ratios (against the baseline, and the parallel efficiency) are taken within each
+round, between runs seconds apart, and their medians over the rounds are reported, so that
+the machine's drift between rounds does not enter them (a ratio of medians would mix rounds).
 
 Three scenes:
   box     (bench/box.lmp)          a periodic 2D box of liquid: no surface, no walls;
@@ -131,8 +133,8 @@ def main(argv=None):
     size = {"N": a.n, "NX": a.nx, "NY": a.ny, "L0_settled": L0s, "settled": settled_state(L0s, tequil)}
     samples = {}
     for rep in range(a.repeats):
-        for nprocs in (1, 2):
-            for label, scene, model, reach in CASES:
+        for label, scene, model, reach in CASES:
+            for nprocs in (1, 2):
                 r = run_once(scene, model, reach, size, a.steps * STEP_FACTOR.get(scene, 1), nprocs)
                 samples.setdefault((nprocs, label), []).append(r)
                 print(f"round {rep + 1}  np {nprocs}  {label:60s} {r['time']:8.3f} s", flush=True)
@@ -160,13 +162,19 @@ def main(argv=None):
             if twin:
                 r["pairs"] = twin[-1]["pairs"]
                 r["ns_per_pair"] = 1e9 * r["time_s"] / (r["steps"] * r["pairs"])
-    # ratios against the baseline of equal reach on the same scene, and parallel efficiency
+    # ratios against the baseline of equal reach on the same scene, and parallel efficiency:
+    # per round (runs seconds apart), then the median over the rounds
     for r in rows:
         base = next(b for b in rows if b["model"] == "taitwater" and b["reach_L0"] == r["reach_L0"]
                     and b["ranks"] == r["ranks"] and b["scene"] == r["scene"])
-        r["time_vs_baseline"] = r["time_s"] / base["time_s"]
-        serial = next(s for s in rows if s["case"] == r["case"] and s["ranks"] == 1)
-        r["parallel_efficiency"] = serial["time_s"] / (r["ranks"] * r["time_s"])
+        mine, theirs = samples[(r["ranks"], r["case"])], samples[(r["ranks"], base["case"])]
+        serial = samples[(1, r["case"])]
+        ratios = [m["time"] / b["time"] for m, b in zip(mine, theirs)]
+        r["time_vs_baseline"] = statistics.median(ratios)
+        r["ratio_range"] = f"{min(ratios):.2f}-{max(ratios):.2f}"
+        effs = [s1["time"] / (r["ranks"] * m["time"]) for m, s1 in zip(mine, serial)]
+        r["parallel_efficiency"] = statistics.median(effs)
+        r["efficiency_range"] = f"{min(effs):.2f}-{max(effs):.2f}"
     os.makedirs(a.out, exist_ok=True)
     tag = "smoke_" if a.smoke else ""
     write_rows(os.path.join(a.out, f"{tag}results.csv"), os.path.join(a.out, f"{tag}results.md"), rows, [
@@ -174,7 +182,9 @@ def main(argv=None):
         ("particle-steps/s", lambda r: f"{r['particle_steps_per_s']:.4g}"),
         ("ns per pair", lambda r: f"{r['ns_per_pair']:.3g}"),
         ("time vs LAMMPS sph/taitwater at equal reach", lambda r: f"{r['time_vs_baseline']:.2f}"),
+        ("its range over the rounds", lambda r: r["ratio_range"] if r["model"] != "taitwater" else ""),
         ("parallel efficiency", lambda r: f"{r['parallel_efficiency']:.2f}"),
+        ("its range over the rounds", lambda r: r["efficiency_range"] if r["ranks"] > 1 else ""),
         ("list builds", lambda r: f"{r['neigh_builds']}"), ("spread", lambda r: f"{r['spread']:.2f}")],
         title=f"# capsph benchmark ({a.steps} steps, the settled tube {a.steps * STEP_FACTOR['settled']}; "
               f"median of {a.repeats} rounds; box {rows[0]['atoms']} "
