@@ -59,6 +59,7 @@ def write(a, outdir: str) -> dict:
 def summary_line(a) -> str:
     s = a.results.summary
     om = (f"omega = {s['omega']:.3f} (bottom {s['omega_bottom']:.3f}, satellites "
-          f"{s['omega_satellite']:.3f})" if s["omega"] is not None else "omega undefined")
+          f"{s['omega_satellite']:.3f}; {s['omega_at_rupture']:.3f} at rupture)"
+          if s["omega"] is not None else "omega undefined")
     rt = f"{s['rupture_time'] * 1e3:.4g} ms" if s["rupture_time"] is not None else "never"
     return f"bridge: {s['mode']}, rupture at {rt}, {om}, final gap {s['final_gap'] * 1e3:.3g} mm"

@@ -6,8 +6,8 @@ inputs/bridge.in and the bridge sweeps lay them out, each analysed by
 U, mode, alpha2top, alpha2bot (and the contact angles they give, from the sessile calibration
 of today's wall and of the earlier one), the repeat's seed, the rupture mode at the 3 mm gap and at the end, rupture time and gap, omega (top,
 bottom, satellites), the satellite sizes.  Writes ``bridge_table.csv`` / ``.json`` and
-``bridge_repeats.csv`` (when cases were repeated with different seeds: omega and the rupture
-gap averaged over the repeats, with their spread), ``bridge_rupture_map.png`` (rupture gap against U per wettability, the not-ruptured runs at
+``bridge_repeats.csv`` (when cases were repeated with different seeds: omega (at the last
+frame and at rupture) and the rupture gap averaged over the repeats, with their spread), ``bridge_rupture_map.png`` (rupture gap against U per wettability, the not-ruptured runs at
 the top of the frame: Fig. 6.6's information) and ``bridge_transfer.png`` (omega against
 theta_bottom per U: Fig. 6.7).
 """
@@ -52,7 +52,7 @@ def repeats_summary(rows) -> list:
     for key, rs in sorted(groups.items(), key=lambda kv: tuple(str(k) for k in kv[0])):
         row = dict(zip(("U", "mode", "floor", "alpha2top", "alpha2bot"), key))
         row.update(theta_top=rs[0]["theta_top"], theta_bottom=rs[0]["theta_bottom"], n=len(rs))
-        for name in ("omega", "rupture_gap"):
+        for name in ("omega", "omega_at_rupture", "rupture_gap"):
             vals = [r[name] for r in rs if r[name] is not None]
             n = len(vals)
             mean = sum(vals) / n if n else None
@@ -83,6 +83,7 @@ def bridge_rows(root: str) -> list:
                      "rupture_time": s.get("rupture_time"), "rupture_gap": s.get("rupture_gap"),
                      "final_gap": s.get("final_gap"), "omega": s.get("omega"),
                      "omega_bottom": s.get("omega_bottom"), "omega_satellite": s.get("omega_satellite"),
+                     "omega_at_rupture": s.get("omega_at_rupture"),
                      "satellites": ";".join(str(v) for v in s.get("satellite_sizes", []))})
     return rows
 

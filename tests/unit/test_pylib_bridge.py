@@ -89,6 +89,9 @@ def test_connected_then_ruptured_with_satellite(tmp_path):
     assert s["omega"] == pytest.approx(600 / 1201) and s["omega_bottom"] == pytest.approx(400 / 1201)
     assert s["omega_satellite"] == pytest.approx(201 / 1201) and s["satellite_sizes"] == [200]
     assert s["omega"] + s["omega_bottom"] + s["omega_satellite"] == pytest.approx(1.0)
+    # at the first broken frame the satellite had not yet formed: 720 / 480
+    assert s["omega_at_rupture"] == pytest.approx(720 / 1201)
+    assert s["omega_bottom_at_rupture"] == pytest.approx(480 / 1201)
     assert np.allclose(r.forces["Fy_top"], [-0.7, -0.3, 0.0]) and np.allclose(r.forces["time"], [0, 1e-3, 2e-3])
     files = report.write(a, str(tmp_path / "out"))
     assert all(os.path.getsize(f) > 0 for f in files.values())
@@ -107,6 +110,7 @@ def test_not_ruptured_bridge(tmp_path):
     f0, _, _ = stretched_configs()
     s = bridge.BridgeRupture(make_run(tmp_path, [f0, f0])).run().results.summary
     assert s["mode"] == "not ruptured" and s["rupture_time"] is None and s["omega"] is None
+    assert s["omega_at_rupture"] is None
 
 
 def concave_bridge(r_n, R_m, H):
@@ -195,7 +199,8 @@ def test_bridge_table_averages_the_repeats(tmp_path):
                                 "seed": seed, "vnoise": 0.001})
         json.dump({"mode": "ruptured", "mode_at_gapmode": "ruptured", "rupture_gap": 3e-3 + seed * 1e-4,
                    "rupture_time": 0.01, "final_gap": 4.5e-3, "omega": om, "omega_bottom": 1 - om,
-                   "omega_satellite": 0.0, "satellite_sizes": []}, open(d / "analysis" / "bridge_summary.json", "w"))
+                   "omega_satellite": 0.0, "omega_at_rupture": om + 0.01, "satellite_sizes": []},
+                  open(d / "analysis" / "bridge_summary.json", "w"))
     files = bridge_table.bridge_table(str(tmp_path))
     from pylib.io import read_csv
     rep = read_csv(files["repeats_csv"])
@@ -204,3 +209,5 @@ def test_bridge_table_averages_the_repeats(tmp_path):
     assert rep["omega_std"][0] == pytest.approx(0.02)
     assert rep["omega_sem"][0] == pytest.approx(0.02 / 3 ** 0.5)
     assert rep["rupture_gap_mean"][0] == pytest.approx(3.2e-3)
+    assert rep["omega_at_rupture_mean"][0] == pytest.approx(0.51)
+    assert rep["omega_at_rupture_std"][0] == pytest.approx(0.02)
