@@ -130,6 +130,11 @@ inline double tait_pfac(double rho, double rho0, double B, int floor)
   return tait_pressure(rho, rho0, B, floor) / (rho * rho);
 }
 
+// the mechanical (virial) pressure of a particle (thesis Sec. 4.3; MODEL.md "Scenes", the
+// drop's Laplace test): P = -(s_xx + s_yy [+ s_zz]) / (d V), V = m / rho, s = the per-atom
+// stress x volume of LAMMPS's compute stress/atom (pair part: SPH pressure forces + IPF)
+inline double virial_pressure(double trace, int dim, double m, double rho) { return -trace * rho / (dim * m); }
+
 // Eq. 6.1 as printed (floor reset): the density itself is reset to rho0 when below
 inline double density_reset(double rho, double rho0) { return rho < rho0 ? rho0 : rho; }
 

@@ -1,5 +1,6 @@
 /* capsph: compute sph/pressure - the per-atom EOS pressure of the fluid style
-   (MODEL.md Eq. 3.16 with the floor of Eq. 6.1), or (keyword B) its Tait B as a global scalar. */
+   (MODEL.md Eq. 3.16 with the floor of Eq. 6.1), or (keyword B) its Tait B as a global scalar,
+   or (keyword virial) the per-atom mechanical pressure from a compute stress/atom. */
 #ifndef CAPSPH_COMPUTE_SPH_PRESSURE_H
 #define CAPSPH_COMPUTE_SPH_PRESSURE_H
 
@@ -20,7 +21,10 @@ class ComputeCapsphPressure : public Compute {
   int nmax;
   double *pressure;
   class CapsphFluid *fluid;
+  char *id_stress;               // keyword virial: the compute stress/atom it reads
+  class Compute *stress;
   bool tait_B(double &B);
+  void virial_peratom();
 };
 
 }    // namespace LAMMPS_NS
