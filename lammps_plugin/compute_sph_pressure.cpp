@@ -19,9 +19,9 @@
 #include "capsph_model.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "group.h"
-#include "domain.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -133,10 +133,8 @@ void ComputeCapsphPressure::virial_peratom()
 {
   // as a variable's c_ID does: invoke it once per step and mark it invoked, so that the output
   // that asked for this compute schedules the per-atom virial of its next step (addstep)
-  if (!(stress->invoked_flag & Compute::INVOKED_PERATOM)) {
-    stress->compute_peratom();
-    stress->invoked_flag |= Compute::INVOKED_PERATOM;
-  }
+  if (stress->invoked_peratom != update->ntimestep) stress->compute_peratom();
+  stress->invoked_flag |= Compute::INVOKED_PERATOM;
   double **s = stress->array_atom;
   const int dim = domain->dimension;
   const double *rho = atom->rho, *rmass = atom->rmass, *mass = atom->mass;
