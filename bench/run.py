@@ -16,7 +16,7 @@ Three scenes:
                                    bench/.settled/ and reused while the decks and the plugin
                                    are unchanged.
 
-    .venv/bin/python bench/run.py                 # the full table (~6 min)
+    .venv/bin/python bench/run.py                 # the full table, 5 rounds (~7 min)
     .venv/bin/python bench/run.py --smoke         # a few steps, to check the harness
 
 Writes bench/results.csv and bench/results.md (ratios measured side by side in one run;
@@ -124,7 +124,7 @@ def main(argv=None):
     p.add_argument("--nx", type=int, default=100, help="mix: liquid columns")
     p.add_argument("--ny", type=int, default=150, help="mix: liquid rows (100 x 150: 20192 particles)")
     p.add_argument("--steps", type=int, default=100)
-    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--repeats", type=int, default=5, help="rounds (the ratios' medians are over them)")
     p.add_argument("--out", default=os.path.join(ROOT, "bench"))
     a = p.parse_args(argv)
     if a.smoke:
@@ -182,9 +182,9 @@ def main(argv=None):
         ("particle-steps/s", lambda r: f"{r['particle_steps_per_s']:.4g}"),
         ("ns per pair", lambda r: f"{r['ns_per_pair']:.3g}"),
         ("time vs LAMMPS sph/taitwater at equal reach", lambda r: f"{r['time_vs_baseline']:.2f}"),
-        ("its range over the rounds", lambda r: r["ratio_range"] if r["model"] != "taitwater" else ""),
+        ("its range (rounds)", lambda r: r["ratio_range"] if r["model"] != "taitwater" else ""),
         ("parallel efficiency", lambda r: f"{r['parallel_efficiency']:.2f}"),
-        ("its range over the rounds", lambda r: r["efficiency_range"] if r["ranks"] > 1 else ""),
+        ("efficiency range (rounds)", lambda r: r["efficiency_range"] if r["ranks"] > 1 else ""),
         ("list builds", lambda r: f"{r['neigh_builds']}"), ("spread", lambda r: f"{r['spread']:.2f}")],
         title=f"# capsph benchmark ({a.steps} steps, the settled tube {a.steps * STEP_FACTOR['settled']}; "
               f"median of {a.repeats} rounds; box {rows[0]['atoms']} "

@@ -68,6 +68,7 @@ ComputeCapsphPressure::~ComputeCapsphPressure()
 void ComputeCapsphPressure::init()
 {
   if (id_stress) {
+    if (!atom->rho_flag) error->all(FLERR, "{} {}: virial needs the per-atom density (atom_style sph)", cmd, id);
     const int ic = modify->find_compute(id_stress);
     if (ic < 0) error->all(FLERR, "{} {}: virial: no compute with ID {} (define compute {} <group> stress/atom NULL pair first)", cmd, id, id_stress, id_stress);
     stress = modify->compute[ic];

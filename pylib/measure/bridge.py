@@ -180,7 +180,7 @@ class BridgeRupture(DumpAnalysis):
     ``rupture_step``, ``rupture_gap``, ``mode`` (at the last frame), ``mode_at_gapmode`` (at
     the first frame whose gap reaches meta.json's ``gapmode``), ``omega``, ``omega_bottom``, ``omega_satellite``,
     ``omega_stray`` (at the last frame), ``omega_at_rupture``, ``omega_bottom_at_rupture`` (at the
-    first broken frame), ``satellite_sizes``, ``n_liquid``."""
+    rupture frame: the first after the last connected one), ``satellite_sizes``, ``n_liquid``."""
     scene = "bridge"
     help = "liquid bridge: pieces, rupture, neck, transfer ratio, force"
     series = _KEYS
@@ -284,10 +284,14 @@ class BridgeRupture(DumpAnalysis):
                           ("omega_satellite", "n_free")):
             s[name] = float(r[key][-1] / n_liq) if ruptured else None
         s["omega_stray"] = float(r.n_stray[-1] / n_liq) if ruptured else None
-        # the same split at the first broken frame: comparable between runs stopped at
-        # different gaps (after rupture the drops still shed particles onto the substrates)
+        # the same split at the rupture frame (the first after the last connected one, as for
+        # rupture_time): comparable between runs stopped at different gaps (after rupture the
+        # drops still shed particles onto the substrates)
+        if len(broken):
+            k = broken[0]
+            n_k = r.n_bridge[k] + r.n_top[k] + r.n_bottom[k] + r.n_free[k]
         for name, key in (("omega_at_rupture", "n_top"), ("omega_bottom_at_rupture", "n_bottom")):
-            s[name] = float(r[key][broken[0]] / n_liq) if len(broken) else None
+            s[name] = float(r[key][k] / n_k) if len(broken) else None
         s["satellite_sizes"] = [int(v) for v in str(r.satellite_sizes[-1]).split(";") if v]
         s["final_gap"] = float(r.gap[-1])
         s["min_neck_radius_connected"] = (float(np.min(r.neck_radius[r.connected]))

@@ -69,9 +69,10 @@ def bridge_rows(root: str) -> list:
         summ = os.path.join(d, "analysis", "bridge_summary.json")
         if not os.path.isdir(d) or not os.path.exists(os.path.join(d, "bridge.dump")):
             continue
-        if not os.path.exists(summ):
-            report.write(analyse("bridge", d))
-        s = json.load(open(summ))
+        s = json.load(open(summ)) if os.path.exists(summ) else None
+        if s is None or (s.get("rupture_time") is not None and "omega_at_rupture" not in s):
+            report.write(analyse("bridge", d))    # none yet, or written before omega_at_rupture
+            s = json.load(open(summ))
         m = io.read_meta(d)
         rows.append({"run": os.path.relpath(d, root), "U": m.get("U"), "mode": m.get("mode"),
                      "floor": m.get("floor"), "alpha2top": m.get("alpha2top"), "alpha2bot": m.get("alpha2bot"),

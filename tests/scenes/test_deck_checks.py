@@ -24,6 +24,7 @@ BAD = [
     ("tube", {"kernel": "quintic"}, ["-var kernel quintic is not allowed", "wendland2, gaussian, cubic"]),
     ("tube", {"floor": "maybe"}, ["-var floor maybe is not allowed", "yes, no"]),
     ("tube", {"c": 0}, ["-var c 0 is out of range", "need c > 0"]),
+    ("tube", {"pgrid": "y"}, ["-var pgrid y is not allowed", "x, auto"]),
     ("bridge", {"mode": "sideways"}, ["-var mode sideways is not allowed", "top, both"]),
     ("bridge", {"U": 0}, ["-var U 0 is out of range", "need U > 0"]),
     ("bridge", {"U": -1}, ["-var U -1 is out of range"]),

@@ -7,7 +7,7 @@ where the grid matters (measured: 1.06 side by side, 1.38 across; at L0 = 5e-5 m
 the reach being a large share of the half width)."""
 import re
 
-from support.lmp_run import run_lmp
+from lmp_run import run_lmp
 
 TINY = {"L0": 2.5e-5, "tequil": 1e-4, "tdamp": 5e-5, "duration": 5e-5, "nframes": 2}
 

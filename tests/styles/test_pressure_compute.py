@@ -47,7 +47,9 @@ compute sa all stress/atom NULL pair
 compute Pv half sph/pressure virial sa
 fix x all sph/xsph psi 0.5
 timestep 1e-7
-dump d all custom 5 {out}/v.dump id mass c_rho c_sa[1] c_sa[2] c_Pv
+dump p all custom 5 {out}/p.dump id c_Pv
+dump_modify p format float %.15g
+dump d all custom 10 {out}/v.dump id mass c_rho c_sa[1] c_sa[2]
 dump_modify d format float %.15g
 run 10
 """
@@ -57,13 +59,16 @@ def test_virial_pressure_is_minus_the_stress_trace_over_d_volumes(tmp_path):
     """keyword virial: P = -(s_xx + s_yy) rho / (2 m) per atom of the group from compute
     stress/atom (the drop's mechanical pressure, inputs/droplet.in), 0 outside the group, on
     the dump steps after the first too (the stress compute's per-atom virial is scheduled)"""
+    # the stress compute is dumped on its own every 10 steps, this compute every 5: on steps 5
+    # only this compute invokes it (and must schedule its per-atom virial); step 10 compares
     run_lmp(VIRIAL_DECK.format(out=tmp_path))
-    d = read_dump_last(tmp_path / "v.dump")
+    d, p = read_dump_last(tmp_path / "v.dump"), read_dump_last(tmp_path / "p.dump")
+    assert np.array_equal(d["id"], p["id"])
     want = -(d["c_sa[1]"] + d["c_sa[2]"]) * d["c_rho"] / (2.0 * d["mass"])
     inside = d["id"] <= 200
     assert np.abs(want[inside]).max() > 0.0
-    np.testing.assert_allclose(d["c_Pv"][inside], want[inside], rtol=1e-12, atol=1e-9)
-    assert np.all(d["c_Pv"][~inside] == 0.0)
+    np.testing.assert_allclose(p["c_Pv"][inside], want[inside], rtol=1e-12, atol=1e-9)
+    assert np.all(p["c_Pv"][~inside] == 0.0)
 
 
 @pytest.mark.parametrize("line, words", [
@@ -74,8 +79,7 @@ def test_virial_pressure_is_minus_the_stress_trace_over_d_volumes(tmp_path):
      ["56 atoms of group all are not in the group half of compute s2"]),
 ])
 def test_virial_pressure_errors(tmp_path, line, words):
-    deck = VIRIAL_DECK.replace("compute Pv half sph/pressure virial sa", line).replace(" c_Pv", "")
-    deck = deck.replace("dump d all", "variable Pv atom c_Pv\ndump d all").replace("c_sa[2]", "c_sa[2] v_Pv")
+    deck = VIRIAL_DECK.replace("compute Pv half sph/pressure virial sa", line)
     with pytest.raises(LammpsError) as e:
         run_lmp(deck.format(out=tmp_path))
     assert all(w in e.value.message for w in words), e.value.message

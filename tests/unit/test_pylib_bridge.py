@@ -170,7 +170,7 @@ def test_bridge_table_collects_runs_and_maps_alpha2_to_angles(tmp_path):
         json.dump({"mode": "ruptured" if gap else "not ruptured", "mode_at_gapmode": "not ruptured",
                    "rupture_gap": gap, "rupture_time": gap and gap / U, "final_gap": 4.5e-3,
                    "omega": om, "omega_bottom": om and 1 - om, "omega_satellite": om and 0.0,
-                   "satellite_sizes": []}, open(d / "analysis" / "bridge_summary.json", "w"))
+                   "omega_at_rupture": om, "satellite_sizes": []}, open(d / "analysis" / "bridge_summary.json", "w"))
     files = bridge_table.bridge_table(str(tmp_path))
     rows = json.load(open(files["json"]))["runs"]
     assert len(rows) == 3
@@ -211,3 +211,21 @@ def test_bridge_table_averages_the_repeats(tmp_path):
     assert rep["rupture_gap_mean"][0] == pytest.approx(3.2e-3)
     assert rep["omega_at_rupture_mean"][0] == pytest.approx(0.51)
     assert rep["omega_at_rupture_std"][0] == pytest.approx(0.02)
+
+
+def test_bridge_table_reanalyses_a_summary_without_omega_at_rupture(tmp_path):
+    """a bridge_summary.json written before omega_at_rupture existed is analysed again, not
+    read with the value missing"""
+    import json
+    from pylib.studies import bridge_table
+    f0, f1, f2 = stretched_configs()
+    d = tmp_path / "both_U0.1_flooryes"
+    d.mkdir()
+    make_run(d, [f0, f1, f2])
+    (d / "analysis").mkdir()
+    json.dump({"mode": "ruptured", "rupture_time": 1e-3, "rupture_gap": 33 * L0, "final_gap": 36 * L0,
+               "omega": 0.1, "omega_bottom": 0.9, "omega_satellite": 0.0, "satellite_sizes": []},
+              open(d / "analysis" / "bridge_summary.json", "w"))
+    rows = json.load(open(bridge_table.bridge_table(str(tmp_path))["json"]))["runs"]
+    assert rows[0]["omega_at_rupture"] == pytest.approx(720 / 1201)
+    assert rows[0]["omega"] == pytest.approx(600 / 1201)
