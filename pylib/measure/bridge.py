@@ -268,7 +268,8 @@ class BridgeRupture(DumpAnalysis):
         conn = np.flatnonzero(r.connected)
         first_broken = conn[-1] + 1 if len(conn) else 0
         broken = np.arange(first_broken, len(r.connected))
-        n_liq = r.n_bridge[-1] + r.n_top[-1] + r.n_bottom[-1] + r.n_free[-1]
+        n_all = r.n_bridge + r.n_top + r.n_bottom + r.n_free    # the liquid of each frame
+        n_liq = n_all[-1]
         s = {"U": self.meta.get("U"), "substrate_mode": self.meta.get("mode"), "n_liquid": int(n_liq),
              "rupture_time": float(r.time[broken[0]]) if len(broken) else None,
              "rupture_step": int(r.step[broken[0]]) if len(broken) else None}
@@ -287,11 +288,8 @@ class BridgeRupture(DumpAnalysis):
         # the same split at the rupture frame (the first after the last connected one, as for
         # rupture_time): comparable between runs stopped at different gaps (after rupture the
         # drops still shed particles onto the substrates)
-        if len(broken):
-            k = broken[0]
-            n_k = r.n_bridge[k] + r.n_top[k] + r.n_bottom[k] + r.n_free[k]
         for name, key in (("omega_at_rupture", "n_top"), ("omega_bottom_at_rupture", "n_bottom")):
-            s[name] = float(r[key][k] / n_k) if len(broken) else None
+            s[name] = float(r[key][broken[0]] / n_all[broken[0]]) if len(broken) else None
         s["satellite_sizes"] = [int(v) for v in str(r.satellite_sizes[-1]).split(";") if v]
         s["final_gap"] = float(r.gap[-1])
         s["min_neck_radius_connected"] = (float(np.min(r.neck_radius[r.connected]))

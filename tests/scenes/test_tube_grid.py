@@ -26,7 +26,6 @@ def test_tube_two_ranks_grid(tmp_path):
         grids, shares[pgrid] = grids_and_pair_shares(out)
         assert len(grids) == 2 and all(g == grid for g in grids), (pgrid, grids)   # stages 1 and 2
         assert len(shares[pgrid]) >= 2, out[-2000:]
-    print(shares)
     # across the box the bottom rank holds the liquid and the substrate; side by side each
     # holds a mirror half (what remains is the half list's pairs across the cut, which LAMMPS
     # gives to the rank on the left when both atoms are in one row of bins)
