@@ -29,13 +29,15 @@ CapsphFluidBase::CapsphFluidBase(LAMMPS *lmp, const char *style) :
     table(lmp, this), kernel(WENDLAND2), h(0.0), support(2.0), floor_mode(FLOOR_NO),
     boundary(BOUNDARY_MIRROR), wall_floor(1), delta(0.0), rest_P(0.0), rest_rho(0.0), overlap_frac(0.1), overlap_warn(0),
     L0_user(0.0), warned(0), ipf_C(0.0), ipf_D(0.0), ipf_h1f(0.5), ipf_h2f(1.5), xsph_flag(0),
-    xsph(nullptr), pfac(nullptr), ivf_wsum(nullptr), any_smooth_ivf(0), comm_stage(0), nmax(0),
+    xsph(nullptr), pfac(nullptr), ivf_wsum(nullptr), any_smooth_ivf(0), adami_acc(nullptr), any_adami(0),
+    comm_stage(0), nmax(0),
     pc_dirty(1), sorted_inum(-1), flat(0), offplane(0)
 {
   restartinfo = 1;
   writedata = 1;
-  comm_reverse = 3;
-  comm_forward = 1;    // the smooth IVF's weight sums
+  comm_reverse = 5;    // the XSPH sums (3), the Adami wall's sums (5)
+  comm_forward = 1;    // the smooth IVF's weight sums, the Adami wall's P/rho^2
+  adami_g[0] = adami_g[1] = adami_g[2] = 0.0;
   t_typeset = table.add_type("typeset");
   t_rho0 = table.add_type("rho0");
   t_c = table.add_type("soundspeed");
@@ -49,6 +51,7 @@ CapsphFluidBase::~CapsphFluidBase()
   memory->destroy(xsph);
   memory->destroy(pfac);
   memory->destroy(ivf_wsum);
+  memory->destroy(adami_acc);
 }
 
 void CapsphFluidBase::allocate()
@@ -77,7 +80,7 @@ void CapsphFluidBase::apply_solid_spec()
 
 /* ----------------------------------------------------------------------
    pair_style <style> <kernel> <h> [floor yes|no|reset] [support s] [solid types]
-       [boundary mirror|mirror/momentum|fixed|rest P_w rho_w] [wallfloor yes|no] [delta d]
+       [boundary mirror|mirror/momentum|fixed|rest P_w rho_w|adami gx gy gz] [wallfloor yes|no] [delta d]
        [overlap f|warn|error] [L0 value] [style keywords]
 ------------------------------------------------------------------------- */
 
@@ -92,6 +95,7 @@ void CapsphFluidBase::settings_fluid(int narg, char **arg)
   floor_mode = FLOOR_NO;
   boundary = BOUNDARY_MIRROR;
   rest_P = rest_rho = 0.0;
+  adami_g[0] = adami_g[1] = adami_g[2] = 0.0;
   wall_floor = 1;
   delta = 0.0;
   overlap_frac = 0.1;
@@ -139,8 +143,17 @@ void CapsphFluidBase::settings_fluid(int narg, char **arg)
         rest_P = CapsphUtil::nonneg(FLERR, ps, "boundary rest P_w", arg[iarg + 2], lmp, error);
         rest_rho = CapsphUtil::positive(FLERR, ps, "boundary rest rho_w", arg[iarg + 3], lmp, error);
         iarg += 2;
-      } else error->all(FLERR, "{}: boundary must be mirror, mirror/momentum, fixed or rest <P_w> <rho_w>, "
-                        "got '{}'", ps, val);
+      } else if (strcmp(val, "adami") == 0) {
+        for (int d = 0; d < 3; d++)
+          if (iarg + 3 + d > narg || !utils::is_double(arg[iarg + 2 + d]))
+            error->all(FLERR, "{}: boundary adami needs the body acceleration of its hydrostatic term, "
+                       "three numbers (m/s2; 0 0 0 without gravity): boundary adami <gx> <gy> <gz>, got '{}'",
+                       ps, iarg + 3 + d > narg ? "" : arg[iarg + 2 + d]);
+        boundary = BOUNDARY_ADAMI;
+        for (int d = 0; d < 3; d++) adami_g[d] = utils::numeric(FLERR, arg[iarg + 2 + d], false, lmp);
+        iarg += 3;
+      } else error->all(FLERR, "{}: boundary must be mirror, mirror/momentum, fixed, rest <P_w> <rho_w> or "
+                        "adami <gx> <gy> <gz>, got '{}'", ps, val);
     } else if (strcmp(key, "delta") == 0) {
       delta = CapsphUtil::nonneg(FLERR, ps, "delta-SPH coefficient delta", val, lmp, error);
     } else if (strcmp(key, "overlap") == 0) {
@@ -271,7 +284,7 @@ void CapsphFluidBase::build_pair_table()
         q.beta = table(p_beta, i, j);
         q.wii = q.wjj = 1.0;
         q.pmin = -HUGE_VAL;
-        const bool mirror = boundary != BOUNDARY_FIXED && boundary != BOUNDARY_REST;
+        const bool mirror = boundary == BOUNDARY_MIRROR || boundary == BOUNDARY_MIRROR_MOMENTUM;
         q.dsi = mirror_continuity_share(boundary == BOUNDARY_MIRROR, !si, sj);
         q.dsj = mirror_continuity_share(boundary == BOUNDARY_MIRROR, !sj, si);
         if (si != sj) {
@@ -283,6 +296,10 @@ void CapsphFluidBase::build_pair_table()
             q.wii = q.wij = q.wji = q.wjj = 0.0;
             q.prest = rest_wall_pfac(rest_P, rest_rho);
             q.dsi = q.dsj = 0.0;
+          }
+          if (boundary == BOUNDARY_ADAMI) {    // each side its own P/rho^2 (the solid's from the
+            q.dsi = q.dsj = 1.0;               // wall-pressure pass); the solid in the continuity once:
+            q.adami = sj ? 1.0 : -1.0;         // with 0 or 2 the wall is unstable (docs/calibration.md)
           }
           if (wall_floor) q.pmin = 0.0;    // a wall pushes, never pulls (Hughes & Graham 2010)
         }
@@ -300,7 +317,9 @@ void CapsphFluidBase::build_pair_table()
       q.cut_contact = MAX(q.cut_contact, q.core_a != 0.0 ? 2.0 / q.inv_hc : 0.0);
     }
   any_smooth_ivf = 0;
+  any_adami = 0;
   for (const auto &q : pc) any_smooth_ivf = any_smooth_ivf || q.sref > 0.0;
+  for (const auto &q : pc) any_adami = any_adami || q.adami != 0.0;
   pc_dirty = 0;
   sorted_inum = -1;
 }
@@ -315,23 +334,28 @@ void CapsphFluidBase::grow_arrays()
     memory->destroy(pfac);
     memory->destroy(xsph);
     memory->destroy(ivf_wsum);
+    memory->destroy(adami_acc);
     memory->create(pfac, nmax, "pair:pfac");
+    memory->create(adami_acc, nmax, 5, "pair:adami_acc");
     memory->create(xsph, nmax, 3, "pair:xsph");
     memory->create(ivf_wsum, nmax, "pair:ivf_wsum");
   }
 }
 
-/* communication: the XSPH sums (reverse, comm_stage 0) or the smooth IVF's weight sums
-   (reverse, then forward, comm_stage 1) */
+/* communication: the XSPH sums (reverse, comm_stage 0), the smooth IVF's weight sums
+   (reverse, then forward, comm_stage 1) or the Adami wall's sums (reverse) and P/rho^2
+   (forward, comm_stage 2) */
 int CapsphFluidBase::pack_forward_comm(int n, int *list_, double *buf, int, int *)
 {
-  for (int i = 0; i < n; i++) buf[i] = ivf_wsum[list_[i]];
+  const double *src = comm_stage == 2 ? pfac : ivf_wsum;
+  for (int i = 0; i < n; i++) buf[i] = src[list_[i]];
   return n;
 }
 
 void CapsphFluidBase::unpack_forward_comm(int n, int first, double *buf)
 {
-  for (int i = 0; i < n; i++) ivf_wsum[first + i] = buf[i];
+  double *dst = comm_stage == 2 ? pfac : ivf_wsum;
+  for (int i = 0; i < n; i++) dst[first + i] = buf[i];
 }
 
 int CapsphFluidBase::pack_reverse_comm(int n, int first, double *buf)
@@ -339,6 +363,11 @@ int CapsphFluidBase::pack_reverse_comm(int n, int first, double *buf)
   int m = 0;
   if (comm_stage == 1) {
     for (int i = first; i < first + n; i++) buf[m++] = ivf_wsum[i];
+    return m;
+  }
+  if (comm_stage == 2) {
+    for (int i = first; i < first + n; i++)
+      for (int k = 0; k < 5; k++) buf[m++] = adami_acc[i][k];
     return m;
   }
   for (int i = first; i < first + n; i++) {
@@ -356,6 +385,11 @@ void CapsphFluidBase::unpack_reverse_comm(int n, int *list_, double *buf)
     for (int i = 0; i < n; i++) ivf_wsum[list_[i]] += buf[m++];
     return;
   }
+  if (comm_stage == 2) {
+    for (int i = 0; i < n; i++)
+      for (int k = 0; k < 5; k++) adami_acc[list_[i]][k] += buf[m++];
+    return;
+  }
   for (int i = 0; i < n; i++) {
     const int j = list_[i];
     xsph[j][0] += buf[m++];
@@ -366,7 +400,7 @@ void CapsphFluidBase::unpack_reverse_comm(int n, int *list_, double *buf)
 
 double CapsphFluidBase::memory_usage()
 {
-  return Pair::memory_usage() + (double) nmax * 5 * sizeof(double) +
+  return Pair::memory_usage() + (double) nmax * 10 * sizeof(double) +
       (double) (jsorted.size() + seg.size() + segstart.size()) * sizeof(int);
 }
 
@@ -410,6 +444,7 @@ void CapsphFluidBase::write_restart_settings(FILE *fp)
   const double dbl[7] = {h, support, delta, overlap_frac, L0_user, rest_P, rest_rho};
   CapsphUtil::write_values(fp, ints, 5);
   CapsphUtil::write_values(fp, dbl, 7);
+  if (boundary == BOUNDARY_ADAMI) CapsphUtil::write_values(fp, adami_g, 3);
   const int n = atom->ntypes;
   fwrite(&n, sizeof(int), 1, fp);
   for (int i = 1; i <= n; i++) {
@@ -438,6 +473,7 @@ void CapsphFluidBase::read_restart_settings(FILE *fp)
   L0_user = dbl[4];
   rest_P = dbl[5];
   rest_rho = dbl[6];
+  if (boundary == BOUNDARY_ADAMI) CapsphUtil::read_values(fp, adami_g, 3, me, world, error);
   int n = 0;
   CapsphUtil::read_values(fp, &n, 1, me, world, error);
   std::vector<int> flags(n + 1, 0);

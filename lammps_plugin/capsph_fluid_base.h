@@ -29,6 +29,7 @@ struct CapsphPairCoeff {
   double wii, wij, wji, wjj;   // pressure terms seen by the pair (boundary mirror / fixed):
   double pmin;                 //   Pi' = max(wii Pi + wij Pj + prest, pmin), Pj' likewise
   double prest;                // boundary rest: the wall's fixed P/rho^2 on both sides (else 0)
+  double adami;                // boundary adami: +1 i liquid and j solid, -1 the reverse, 0 none
   double xsph;                 // 1 for liquid-liquid pairs (Eq. 3.20), else 0
   double dhc;                  // delta h cbar_ij for liquid-liquid pairs (delta-SPH), else 0
   double dsi, dsj;             // shares of j in i's and of i in j's continuity (2: the mirror's solid)
@@ -88,8 +89,11 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   // (energy-consistent); mirror/momentum: the mirror in the momentum equation alone (the
   // model before 2026-12, which pumps energy into near-wall liquid); fixed: the solid's own P;
   // rest: the liquid's rest pressure on both sides of the pair and the solid outside the
-  // liquid's continuity (a pair potential: capsph_model.h rest_wall_energy)
-  enum { BOUNDARY_MIRROR = 0, BOUNDARY_FIXED = 1, BOUNDARY_MIRROR_MOMENTUM = 2, BOUNDARY_REST = 3 };
+  // liquid's continuity (a pair potential: capsph_model.h rest_wall_energy); adami: the solid
+  // carries its liquid neighbours' Shepard-averaged pressure (Adami, Hu & Adams 2012) and stays
+  // out of the liquid's continuity (capsph_model.h adami_wall_pressure)
+  enum { BOUNDARY_MIRROR = 0, BOUNDARY_FIXED = 1, BOUNDARY_MIRROR_MOMENTUM = 2, BOUNDARY_REST = 3,
+         BOUNDARY_ADAMI = 4 };
 
  protected:
   std::string cmd_ps, cmd_pc;    // "pair_style sph/tait", "pair_coeff (sph/tait)"
@@ -103,6 +107,7 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   int floor_mode, boundary, wall_floor;
   double delta;                  // delta-SPH coefficient (0: off)
   double rest_P, rest_rho;       // boundary rest: the wall's pressure and density
+  double adami_g[3];             // boundary adami: the body acceleration of its hydrostatic term
   double overlap_frac;           // setup check: pairs closer than this x L0
   int overlap_warn;              // 1: a warning instead of an error
   double L0_user;                // the spacing, if given (else (m/rho0)^(1/d) per type)
@@ -120,7 +125,10 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   double *pfac;
   double *ivf_wsum;              // smooth IVF: the liquid particles' weight sums s_i
   int any_smooth_ivf;            // some pair has the smooth IVF (a weight pass before the loop)
-  int comm_stage;                // what the pair's communication carries: 0 XSPH sums, 1 s_i
+  double **adami_acc;            // boundary adami: per solid, sum P_f W, g.r rho_f W, W, rho0_f W, B_f W
+  int any_adami;                 // some pair has boundary adami (a wall-pressure pass before the loop)
+  int comm_stage;                // what the pair's communication carries: 0 XSPH sums, 1 s_i,
+                                 // 2 the Adami sums (reverse) and P/rho^2 (forward)
   int nmax;
 
   // the loop's flat table and the neighbour list sorted by j type (per i: runs of one jtype)
@@ -158,6 +166,8 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   template <class K, int IPF> void eval_tally();
   template <class K, int IPF> double energy_pass();
   void ivf_weight_pass();
+  template <class K> void adami_pass();
+  void adami_wall_pressures();
 };
 
 }    // namespace LAMMPS_NS

@@ -1,7 +1,7 @@
-/* capsph: the smooth IVF's contact weights (MODEL.md Eq. 3.30 with the smooth weight,
-   docs/pair_sph_ivf.md) for the fused fluid (pair_style sph/capillary): a pass over the
-   contact pairs of the sorted list (capsph_fluid_list.cpp) before the force loop
-   (capsph_fluid_kernel.cpp) reads the sums. */
+/* capsph: the passes before the force loop (capsph_fluid_kernel.cpp) of the fused fluid, over
+   the sorted list (capsph_fluid_list.cpp): the smooth IVF's contact weights (MODEL.md Eq. 3.30
+   with the smooth weight, docs/pair_sph_ivf.md) and the Adami wall's pressures (boundary adami,
+   capsph_model.h adami_wall_pressure). */
 
 #include "capsph_fluid_base.h"
 
@@ -10,6 +10,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "force.h"
 #include "neigh_list.h"
 
@@ -49,6 +50,79 @@ void CapsphFluidBase::ivf_weight_pass()
   }
   comm_stage = 1;
   if (newton_pair) CapsphAPI::reverse_comm_pair(this, comm);
+  CapsphAPI::forward_comm_pair(this, comm);
+  comm_stage = 0;
+}
+
+/* ----------------------------------------------------------------------
+   boundary adami: the solids' pressures from their liquid neighbours (capsph_model.h
+   adami_wall_pressure), before the force loop reads them as the solids' P/rho^2: a pass over
+   the liquid-solid pairs within the SPH support, the sums of ghost solids sent to their
+   owners, then P_w / rho_w^2 sent to every ghost
+------------------------------------------------------------------------- */
+
+template <class K> void CapsphFluidBase::adami_pass()
+{
+  const double *const xx = atom->x[0];
+  const double *const rho = atom->rho;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const int n1 = atom->ntypes + 1;
+  const double *rho0 = table.t(t_rho0), *c = table.t(t_c);
+  const double norm = kernel_norm(kernel, h, domain->dimension), ih = 1.0 / h;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 5; k++) adami_acc[i][k] = 0.0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int s = segstart[ii]; s < segstart[ii + 1]; s++) {
+      const int *sg = &seg[5 * s];
+      const CapsphPairCoeff &q = pc[type[i] * n1 + sg[0]];
+      if (q.adami == 0.0) continue;
+      for (int p = sg[1]; p < sg[3]; p++) {
+        const int j = jsorted[p];
+        const int w = q.adami > 0.0 ? j : i, f = q.adami > 0.0 ? i : j;
+        if (!newton_pair && w >= nlocal) continue;    // its owner's list has the pair
+        const double dx = xx[3 * w] - xx[3 * f], dy = xx[3 * w + 1] - xx[3 * f + 1],
+                     dz = xx[3 * w + 2] - xx[3 * f + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= q.cut_sph_sq) continue;
+        double wf, wg;
+        K::eval(std::sqrt(rsq) * ih, rsq * ih * ih, wf, wg);
+        const double W = norm * wf;
+        const int tf = type[f];
+        double *acc = adami_acc[w];
+        acc[0] += pfac[f] * rho[f] * rho[f] * W;    // P_f W
+        acc[1] += rho[f] * (adami_g[0] * dx + adami_g[1] * dy + adami_g[2] * dz) * W;
+        acc[2] += W;
+        acc[3] += rho0[tf] * W;
+        acc[4] += tait_B(c[tf], rho0[tf]) * W;
+      }
+    }
+  }
+}
+
+void CapsphFluidBase::adami_wall_pressures()
+{
+  switch (kernel) {
+    case GAUSSIAN: adami_pass<Gaussian>(); break;
+    case WENDLAND2: adami_pass<Wendland2>(); break;
+    default: adami_pass<Cubic>(); break;
+  }
+  comm_stage = 2;
+  if (force->newton_pair) CapsphAPI::reverse_comm_pair(this, comm);
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!solid[type[i]]) continue;
+    const double *acc = adami_acc[i];
+    if (acc[2] <= 0.0) {
+      pfac[i] = 0.0;    // no liquid neighbour: no pressure
+      continue;
+    }
+    const double P = adami_wall_pressure(acc[0], acc[1], acc[2]);
+    const double rw = tait_density(P, acc[3] / acc[2], acc[4] / acc[2]);
+    pfac[i] = P / (rw * rw);
+  }
   CapsphAPI::forward_comm_pair(this, comm);
   comm_stage = 0;
 }

@@ -204,6 +204,7 @@ void CapsphFluidBase::compute(int eflag, int vflag)
     for (int i = 0; i < n; i++) xsph[i][0] = xsph[i][1] = xsph[i][2] = 0.0;
   }
   if (any_smooth_ivf) ivf_weight_pass();
+  if (any_adami) adami_wall_pressures();    // the solids' P/rho^2 (boundary adami)
 
   // the fast path adds the global energy by a pass of its own (the global virial comes from
   // fdotr); per-atom energy or virial, or a pair virial (newton off), take the tally path

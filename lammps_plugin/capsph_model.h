@@ -11,6 +11,7 @@
 #ifndef CAPSPH_MODEL_H
 #define CAPSPH_MODEL_H
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -186,6 +187,24 @@ inline double mirror_continuity_share(bool mirror, bool i_liquid, bool j_solid)
 inline double rest_wall_pfac(double P_w, double rho_w) { return P_w / (rho_w * rho_w); }
 // U = 2 m_i m_j (P_w/rho_w^2) W_ij, the potential of the rest-pressure wall's pair force
 inline double rest_wall_energy(double mi, double mj, double prest, double W) { return 2.0 * mi * mj * prest * W; }
+
+/* The pressure-following wall (boundary adami; Adami, Hu & Adams 2012, J. Comput. Phys. 231,
+   7057, their Eq. 27 with a wall at rest): a solid particle w carries the Shepard average of its
+   liquid neighbours' pressures plus the hydrostatic part of the body acceleration g,
+     P_w = [sum_f P_f W_wf + g . sum_f rho_f r_wf W_wf] / sum_f W_wf,   r_wf = x_w - x_f,
+   0 without a liquid neighbour, and the density of the liquid's EOS at that pressure (Eq. 3.16
+   inverted).  The pair then uses P_w / rho_w^2 on the solid's side (Eq. 3.31).  As the rest wall
+   it stays out of the liquid's continuity: the pressure follows the liquid's, with no memory of
+   how a particle came to the wall (docs/calibration.md "Wetting"). */
+inline double adami_wall_pressure(double sum_pw, double sum_grw, double sum_w)
+{
+  return sum_w > 0.0 ? (sum_pw + sum_grw) / sum_w : 0.0;
+}
+// Eq. 3.16 inverted, rho = rho0 (P/B + 1)^(1/7), its argument kept above 0.01 (P > -0.99 B)
+inline double tait_density(double P, double rho0, double B)
+{
+  return rho0 * std::pow(std::max(P / B + 1.0, 0.01), 1.0 / 7.0);
+}
 
 /* Eq. 3.20 in the standard Monaghan sign (MODEL.md corrects the thesis's v_i - v_j):
    xsph_i += m_j w (v_j - v_i),  w = 2 W_ij / (rho_i + rho_j) = W_ij / rhobar_ij */

@@ -26,7 +26,7 @@ import warnings
 from . import io, report
 from .measure import MEASUREMENTS
 from .core.stats import time_or_auto
-from .studies import bridge_table, calibrate, slip_table, tube_table
+from .studies import bridge_table, calibrate, slip_table, tube_table, young_table
 from .sweep import SweepError
 from .sweep import cli as sweep_cli
 
@@ -99,6 +99,11 @@ def run_slip_table(args) -> int:
     return run_table(lambda: slip_table.slip_table(args.root, args.t_start, args.out), slip_table.summary_line)
 
 
+def run_young_table(args) -> int:
+    return run_table(lambda: young_table.young_table(args.plate_root, args.tube_root, args.out),
+                     young_table.summary_line)
+
+
 def run_bridge_table(args) -> int:
     return run_table(lambda: bridge_table.bridge_table(args.root, args.out), bridge_table.summary_line)
 
@@ -158,6 +163,12 @@ def parser() -> argparse.ArgumentParser:
     sl.add_argument("--t-start", type=float, default=0.035, help="average after this time (s); default 0.035")
     sl.add_argument("--out", help="output folder (default ROOT)")
     sl.set_defaults(handler=run_slip_table)
+    y = sub.add_parser("young-table", help="Young's angle on the plate and in the tube against the scene's size",
+                       description=young_table.__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    y.add_argument("plate_root", metavar="PLATE_ROOT", help="the young_plate_approach sweep's folder")
+    y.add_argument("tube_root", metavar="TUBE_ROOT", help="the young_tube_width sweep's folder")
+    y.add_argument("--out", default=".", help="output folder (default: here)")
+    y.set_defaults(handler=run_young_table)
     b = sub.add_parser("bridge-table", help="rupture-mode and transfer-ratio table and plots of a set of bridge runs",
                        description="table of the bridge runs under ROOT (inputs/bridge.in and the bridge "
                                    "sweeps' layout): rupture mode at 3 mm and at the end, rupture gap, omega")

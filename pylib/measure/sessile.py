@@ -263,10 +263,8 @@ class SessileContactAngle(DumpAnalysis):
         for k, v in self._rows.items():
             self.results[k] = np.asarray(v, dtype=float)
         r = self.results
-        # a thin drop (no frame with a circle above the skipped layers): the area/base angle is
-        # the result, flagged (summary 'angle_method'); a drop with no estimate at all is an error
-        self.thin = not np.isfinite(r.theta).any()
-        if self.thin and not np.isfinite(r.theta_area).any():
+        # a drop with no estimate at all is an error
+        if not np.isfinite(r.theta).any() and not np.isfinite(r.theta_area).any():
             raise io.EmptySelectionError(f"{self.dump_path}: no frame has a circle angle nor an area/base "
                                          f"estimate: {self._notes[-1]}")
         series = np.where(np.isfinite(r.theta), r.theta, r.theta_area)   # the circle's, else the area's
@@ -277,6 +275,13 @@ class SessileContactAngle(DumpAnalysis):
         sel = r.time >= t_start
         if not sel.any():
             raise io.EmptySelectionError(f"{self.dump_path}: no frame at t >= t_start = {t_start} s")
+        # a thin drop (no frame of the window with a circle above the skipped layers, though the
+        # drop may have been tall as it landed): the area/base angle is the result, flagged
+        # (summary 'angle_method')
+        self.thin = not np.isfinite(r.theta[sel]).any()
+        if self.thin and not np.isfinite(r.theta_area[sel]).any():
+            raise io.EmptySelectionError(f"{self.dump_path}: no frame from t = {t_start} s has a circle angle "
+                                         f"nor an area/base estimate: {self._notes[-1]}")
         s = {"n_frames": int(sel.sum()), "t_start": float(t_start), "plate_top": self.plate_top,
              "skip_layers": self.skip_layers, "plate_line": self.plate_line,
              "plate_line_y": float(np.nanmean(r.plate_line_y[sel]))}

@@ -44,6 +44,9 @@ WALLS = {
     "mirror": {"table": "theta_vs_alpha2.csv", "sweep": "cal_theta", "vars": ""},
     "rest": {"table": "theta_vs_alpha2_rest.csv", "sweep": "cal_theta_rest",
              "vars": "-var wallbc rest -var wallcore 1 -var wallcoreh 0.5"},
+    # the same wall at L0 = 5e-5 m (a 0.6 mm disc, 40 ms: docs/calibration.md "Wetting")
+    "rest_5e5": {"table": "theta_vs_alpha2_rest_5e5.csv", "sweep": "cal_theta_rest_5e5",
+                 "vars": "-var wallbc rest -var wallcore 1 -var wallcoreh 0.5 -var L0 5e-5"},
 }
 
 
@@ -181,8 +184,9 @@ def collect(sweeps: str = os.path.join(ROOT, "runs", "sweeps"), out: str = TABLE
     files["eta_png"] = plots.save(fig, os.path.join(out, "eta_vs_av.png"))
 
     files.update(collect_theta(sweeps, out))
-    if os.path.exists(os.path.join(sweeps, WALLS["rest"]["sweep"], "results.csv")):
-        files.update(collect_theta(sweeps, out, wall="rest"))
+    for wall in WALLS:
+        if wall != "mirror" and os.path.exists(os.path.join(sweeps, WALLS[wall]["sweep"], "results.csv")):
+            files.update({f"{k}_{wall}": v for k, v in collect_theta(sweeps, out, wall=wall).items()})
     return files
 
 

@@ -38,9 +38,10 @@ def analysis_cache_path(case: Case) -> str:
     return os.path.join(case.out, "analysis", "sweep_analysis.json")
 
 
-def analyse_case(case: Case, analysis, params=None, reanalyse: bool = False) -> dict:
+def analyse_case(case: Case, analysis, params=None, reanalyse: bool = False, dump: str | None = None) -> dict:
     """The analysis summary of a finished case folder: the measurement of scene ``analysis``
-    with keyword ``params``, its files written into ``<case>/analysis/`` (or, for a
+    with keyword ``params`` on the case's file ``dump`` (default: the scene's own), its files
+    written into ``<case>/analysis/`` (or, for a
     callable, ``analysis(run_dir)``).  A scene's summary is kept in
     ``<case>/analysis/sweep_analysis.json`` and reused while it is newer than ``DONE`` and
     was made with the same parameters."""
@@ -49,13 +50,15 @@ def analyse_case(case: Case, analysis, params=None, reanalyse: bool = False) -> 
     params = dict(params or {})
     cache = analysis_cache_path(case)
     key = {"scene": analysis, "params": params}
+    if dump:
+        key["dump"] = dump
     if not reanalyse and os.path.exists(cache) and \
             os.path.getmtime(cache) >= os.path.getmtime(case.path(DONE)):
         with open(cache) as fh:
             cached = json.load(fh)
         if cached.get("key") == key:
             return cached["summary"]
-    result = analyse(analysis, case.out, **params)
+    result = analyse(analysis, case.out, dump=os.path.join(case.out, dump) if dump else None, **params)
     report.write(result)
     os.makedirs(os.path.dirname(cache), exist_ok=True)
     write_json(cache, {"key": key, "summary": result.results.summary})
@@ -72,7 +75,8 @@ def case_row(sweep: Sweep, case: Case, reanalyse: bool = False) -> dict:
     row["case_dir"] = case.out
     if sweep.analysis and record.get("status") == "done":
         try:
-            summary = flatten(analyse_case(case, sweep.analysis, sweep.analysis_params, reanalyse))
+            summary = flatten(analyse_case(case, sweep.analysis, sweep.analysis_params, reanalyse,
+                                               sweep.analysis_dump))
         except Exception as exc:   # one bad case must not hide the others' rows
             row["analysis_error"] = f"{type(exc).__name__}: {exc}"
         else:

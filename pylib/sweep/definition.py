@@ -21,7 +21,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 BUILTIN_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "definitions")
 DEFAULT_ROOT = os.path.join(ROOT, "runs", "sweeps")
 DEFINITION_KEYS = {"name", "description", "deck", "base", "grid", "cases", "share_out_across",
-                   "result_dir", "placeholders", "analysis", "analysis_params", "analysis_args",
+                   "result_dir", "placeholders", "analysis", "analysis_params", "analysis_args", "analysis_dump",
                    "expected_minutes_2cores", "prepare"}
 
 
@@ -55,12 +55,14 @@ class Case:
 @dataclass
 class Sweep:
     """A named set of cases; ``analysis`` is a scene of :mod:`pylib.measure` (run with the
-    keyword ``analysis_params``) or a callable ``run_dir -> dict`` of summary numbers,
-    applied to each finished case folder."""
+    keyword ``analysis_params``, on the case's ``analysis_dump`` if given, else the scene's own
+    dump) or a callable ``run_dir -> dict`` of summary numbers, applied to each finished case
+    folder."""
     name: str
     cases: list
     analysis: str | Callable | None = None
     analysis_params: dict = field(default_factory=dict)
+    analysis_dump: str | None = None
     root: str | None = None
     unset_placeholders: tuple = ()
     expected_minutes_2cores: float | None = None
@@ -208,6 +210,7 @@ def sweep_from_dict(definition: dict, root: str | None = None, overrides: dict |
                        definition.get("result_dir"))
     return Sweep(name, cases, analysis=definition.get("analysis"),
                  analysis_params=analysis_params(definition), root=root,
+                 analysis_dump=definition.get("analysis_dump"),
                  unset_placeholders=unset,
                  expected_minutes_2cores=definition.get("expected_minutes_2cores"),
                  description=definition.get("description", ""),

@@ -27,13 +27,23 @@ def rise(tmp_path_factory, name, **variables):
 
 
 @pytest.fixture(scope="module")
-def wetting(tmp_path_factory):
-    return rise(tmp_path_factory, "rise_wet")
+def rises(tmp_path_factory):
+    """The two runs side by side (one core each): the suite's time, not the runs', is the cost."""
+    from concurrent.futures import ThreadPoolExecutor
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        wet = pool.submit(rise, tmp_path_factory, "rise_wet")
+        dry = pool.submit(rise, tmp_path_factory, "rise_dry", alpha2=3.0e-4)
+        return wet.result(), dry.result()
 
 
 @pytest.fixture(scope="module")
-def non_wetting(tmp_path_factory):
-    return rise(tmp_path_factory, "rise_dry", alpha2=3.0e-4)
+def wetting(rises):
+    return rises[0]
+
+
+@pytest.fixture(scope="module")
+def non_wetting(rises):
+    return rises[1]
 
 
 def test_wetting_plates_lift_the_liquid_towards_jurin(wetting):

@@ -122,11 +122,14 @@ def test_every_variable_the_equilibrium_depends_on_is_in_its_key(tmp_path, deck)
     Now every model variable is in it (sph/model key over model_key_vars)."""
     out = tmp_path / "out"
     names = set()
-    for change in ({}, {"dtfac": "0.8"}, {"psi": "0.4"}, {"wallK": "10"}):
+    changes = [{}, {"dtfac": "0.8"}, {"psi": "0.4"}, {"wallK": "10"}]
+    if deck == "tube":
+        changes.append({"alpha2_start": "6e-4"})     # the damped part's alpha2 (a static angle from below)
+    for change in changes:
         rc, text, _ = run_deck(deck, dict(TINY[deck], stop_after_equil="yes", **change), out)
         assert rc == 0, text
         names |= {l.split()[-1] for l in text.splitlines() if l.startswith("equilibrium in ")}
-    assert len(names) == 4, names
+    assert len(names) == len(changes), names
 
 
 # ------------------------------------------- the command line as a whole, and the step count
@@ -175,3 +178,22 @@ def test_a_list_given_once_and_a_long_run_allowed_by_maxsteps_pass(tmp_path):
     rc, text, _ = run_deck("tube", {"equil": out / "given.restart", "stop_after_equil": "yes", "U": 1e-4,
                                     "maxsteps": 1e8}, out)
     assert rc == 0 and "tube.in:" not in text, text
+
+
+@pytest.mark.parametrize("deck,extra,want", [
+    ("sessile", {"R0": 6e-4, "Wp": 5e-3, "steps": 10, "every": 10}, "boundary adami 0 -9.8 0"),
+    ("sessile", {"R0": 6e-4, "Wp": 5e-3, "steps": 10, "every": 10, "g": 2.5}, "boundary adami 0 -2.5 0"),
+    ("poiseuille", {"steps": 10}, "boundary adami 3.2 0 0"),
+])
+def test_wallbc_adami_takes_the_decks_own_body_acceleration(tmp_path, deck, extra, want):
+    """-var wallbc adami: the hydrostatic term's g is the deck's (gravity along -y, the
+    Poiseuille deck's drive along x), never a silent zero, and a deck with no g does not break
+    on the other walls (bench/run.py's decks)."""
+    cmd = ["lmp", "-in", f"inputs/{deck}.in", "-log", "none", "-echo", "screen", "-var", "plugin", PLUGIN,
+           "-var", "wallbc", "adami", "-var", "L0", "5e-5", "-var", "out", str(tmp_path)]
+    for k, v in extra.items():
+        cmd += ["-var", k, str(v)]
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300, env={**os.environ, **MPI_ENV})
+    lines = [line for line in p.stdout.splitlines() if line.startswith("pair_style sph/capillary")]
+    assert p.returncode == 0 and lines, p.stdout[-2000:]
+    assert want in lines[0], lines[0]

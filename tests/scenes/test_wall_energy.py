@@ -6,7 +6,10 @@ viscosity dissipates).  The mirror in the momentum equation alone (`boundary mir
 the model before 2026-12) pumps energy into the near-wall liquid: the same run gains energy.
 Measured on this scene (2 ms, 2500 steps): mirror, sum of the rises of E between thermo
 outputs 0 (E falls by 9.6e-6 J/m); mirror/momentum, rises summing to 1.2e-4 J/m, kinetic
-energy 1500x larger at the end."""
+energy 1500x larger at the end.  `boundary adami` (the solid's pressure averaged from its liquid
+neighbours) is not a pair potential: its total energy falls by 2.1e-5 J/m and recovers 9.1e-6
+of it, while the liquid comes to rest (kinetic energy 2.1e-10 J/m at the end, the mirror's
+2.0e-8)."""
 import os
 
 import numpy as np
@@ -24,7 +27,7 @@ def energy_series(boundary):
 
 @pytest.fixture(scope="module")
 def runs():
-    return {b: energy_series(b) for b in ("mirror", "mirror/momentum", "rest")}
+    return {b: energy_series(b) for b in ("mirror", "mirror/momentum", "rest", "adami")}
 
 
 def test_mirror_boundary_only_dissipates(runs):
@@ -52,3 +55,15 @@ def test_momentum_only_mirror_pumps_energy(runs):
     e_old, ke_old = runs["mirror/momentum"]
     assert np.clip(np.diff(e_old), 0, None).sum() > 10 * max(e_new[0] - e_new[-1], 0)
     assert ke_old[-1] > 50 * ke_new[-1]
+
+
+def test_adami_wall_brings_the_liquid_to_rest(runs):
+    """boundary adami has no energy to conserve (the solid's pressure follows the liquid's, with
+    no potential behind it), so the test above does not apply; what it must not do is pump: the
+    kinetic energy decays to far below the mirror's (measured 2.1e-10 against 2.0e-8 J/m) and
+    does not grow back."""
+    e, ke = runs["adami"]
+    _, ke_mirror = runs["mirror"]
+    assert ke[-1] < 0.1 * ke_mirror[-1], (ke[-1], ke_mirror[-1])
+    assert ke[-1] < 1e-3 * ke.max(), (ke[-1], ke.max())
+    assert e[-1] < e[0], (e[0], e[-1])

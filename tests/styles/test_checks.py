@@ -237,3 +237,12 @@ def test_boundary_rest_needs_its_pressure_and_density():
     assert "boundary rest needs the wall's pressure P_w (Pa) and density rho_w" in msg, msg
     msg = error_of(scene(ps_extra="boundary rest -5 1010"))
     assert "boundary rest P_w" in msg, msg
+
+
+def test_boundary_adami_needs_its_body_acceleration():
+    """boundary adami gx gy gz: the hydrostatic term's acceleration is never a silent 0."""
+    for extra, bad in (("boundary adami", "''"), ("boundary adami 0 -9.8", "''"),
+                       ("boundary adami 0 -9.8 delta 0.1", "'delta'")):
+        msg = error_of(scene(ps_extra=extra))
+        assert "boundary adami needs the body acceleration of its hydrostatic term" in msg, (extra, msg)
+        assert f"got {bad}" in msg, (extra, msg)

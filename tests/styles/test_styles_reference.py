@@ -20,8 +20,9 @@ IVF = dict(e12=0.003, eta13=0.04, ls13=1.0e-5)
 ALL = ["2 2 none", "2 3 none", "3 3 none"]
 # sph/tait keywords of the named variants (tait_<kernel>_<floor>_<variant>)
 REST = (1500.0, 1010.0)     # boundary rest: the wall's pressure (Pa) and density
+ADAMI_G = (300.0, -2000.0, 0.0)    # boundary adami: a body acceleration large enough to be seen
 TAIT_EXTRA = {"delta": "delta 0.1", "momentum": "boundary mirror/momentum", "fixed": "boundary fixed",
-              "rest": f"boundary rest {REST[0]} {REST[1]}"}
+              "rest": f"boundary rest {REST[0]} {REST[1]}", "adami": "boundary adami %g %g %g" % ADAMI_G}
 
 
 def styles_text(name):
@@ -64,7 +65,8 @@ def reference(name, x, v, rho, types):
         _, kernel, floor, *extra = name.split("_")
         coeff = {(1, 1): (RHO0, C, ALPHA, BETA), (1, 2): (RHO0, C, 0.2, 0.0), (1, 3): (RHO0, C, 0.0, 0.0)}
         kw = {"delta": dict(delta=0.1), "momentum": dict(boundary="mirror/momentum"),
-              "fixed": dict(boundary="fixed"), "rest": dict(boundary="rest", rest=REST)}.get("_".join(extra), {})
+              "fixed": dict(boundary="fixed"), "rest": dict(boundary="rest", rest=REST),
+              "adami": dict(boundary="adami", adami=np.array(ADAMI_G[:2]))}.get("_".join(extra), {})
         f, drho, vir = ref.tait(x, v, rho, types, config.M, box, kernel, H, coeff, solid=(2, 3),
                                 floor=(floor == "yes"), **kw)
         e = ref.rest_wall_energy(x, types, config.M, box, kernel, H, REST, (2, 3)) if "rest" in extra else 0.0
@@ -121,7 +123,7 @@ def run_style(d, data, name, newton="on", nprocs=1, stage="direct"):
 
 STYLE_NAMES = ["tait_wendland2_no", "tait_gaussian_no", "tait_cubic_yes", "tait_wendland2_yes",
                "tait_wendland2_yes_delta", "tait_wendland2_no_momentum", "tait_wendland2_yes_fixed",
-               "tait_wendland2_yes_rest", "tait_cubic_no_rest",
+               "tait_wendland2_yes_rest", "tait_cubic_no_rest", "tait_wendland2_yes_adami", "tait_cubic_no_adami",
                "ipf_C0", "ipf_core", "wall", "core", "ivf", "ivf_smooth"]
 
 
@@ -145,6 +147,7 @@ def test_style_matches_equations(configuration, name, newton, nprocs):
 
 
 @pytest.mark.parametrize("name", ["tait_wendland2_yes", "tait_wendland2_yes_delta", "tait_wendland2_yes_rest",
+                                  "tait_wendland2_yes_adami",
                                   "ipf_core", "wall", "core", "ivf"])
 @pytest.mark.parametrize("stage", ["restart", "data"])
 def test_style_survives_restart_and_data_file(configuration, name, stage):

@@ -64,13 +64,16 @@ def pairs(x, box):
 
 
 def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim=2, boundary="mirror",
-         wall_floor=True, delta=0.0, rest=None):
+         wall_floor=True, delta=0.0, rest=None, adami=None):
     """sph/tait: forces, drho and virial.  coeff[(ti,tj)] = (rho0, c, alpha, beta) or None.
 
     boundary "mirror": a solid neighbour carries the liquid's pressure and counts twice in the
     liquid's continuity (energy-consistent); "mirror/momentum": the pressure mirror alone;
     "fixed": the solid's own pressure; "rest": rest = (P_w, rho_w), the pressure P_w / rho_w^2 on
-    both sides of a liquid-solid pair and the solid outside the liquid's continuity.  delta:
+    both sides of a liquid-solid pair and the solid outside the liquid's continuity; "adami":
+    adami = g, each solid's pressure the Shepard average of its liquid neighbours' pressures plus
+    g . sum rho_f r_wf W / sum W (Adami, Hu & Adams 2012), its density from the inverted Tait
+    EOS, the solid in the liquid's continuity once.  delta:
     Molteni-Colagrossi density diffusion between liquid particles."""
     n = len(x)
     f = np.zeros((n, 3))
@@ -95,6 +98,8 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
     i, j, d = pairs(x, box)
     r = np.linalg.norm(d, axis=1)
     sig = SIGMA[(kind, dim)] / h ** dim
+    pwall = adami_pressures(i, j, d, r, rho, types, coeff, solid, kind, h, sig, adami, floor) \
+        if boundary == "adami" else {}
     for p in range(len(i)):
         a, b = i[p], j[p]
         key = (min(types[a], types[b]), max(types[a], types[b]))
@@ -107,6 +112,8 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
         fw = sig * df / h / r[p]                  # (dW/dr)/r
         pa, pb = pfac(a), pfac(b)
         sa, sb = types[a] in solid, types[b] in solid
+        if boundary == "adami":
+            pa, pb = pwall.get(a, pa), pwall.get(b, pb)
         if sa != sb:
             if boundary in ("mirror", "mirror/momentum"):
                 if sb:
@@ -128,7 +135,7 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
         fpair = -ma * mb * (pa + pb + pi) * fw
         f[a] += fpair * d[p]
         f[b] -= fpair * d[p]
-        share_a = 2.0 if (boundary == "mirror" and sb and not sa) else 1.0
+        share_a = 2.0 if (boundary == "mirror" and sb and not sa) else 1.0    # adami: 1
         share_b = 2.0 if (boundary == "mirror" and sa and not sb) else 1.0
         if boundary == "rest" and sa != sb:
             share_a = share_b = 0.0
@@ -143,6 +150,31 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
         vir += fpair * np.array([d[p, 0] ** 2, d[p, 1] ** 2, d[p, 2] ** 2,
                                  d[p, 0] * d[p, 1], d[p, 0] * d[p, 2], d[p, 1] * d[p, 2]])
     return f, drho, vir
+
+
+def adami_pressures(i, j, d, r, rho, types, coeff, solid, kind, h, sig, g, floor):
+    """{solid index: P_w / rho_w^2} of the Adami wall, every solid with a liquid neighbour."""
+    acc = {}    # solid -> [sum (P_f + rho_f g.r_wf) W, sum W, sum rho0_f W, sum B_f W]
+    for p in range(len(i)):
+        a, b = i[p], j[p]
+        sa, sb = types[a] in solid, types[b] in solid
+        key = (min(types[a], types[b]), max(types[a], types[b]))
+        if sa == sb or coeff.get(key) is None or r[p] >= SUPPORT[kind] * h:
+            continue
+        w, fl, rwf = (a, b, d[p]) if sa else (b, a, -d[p])    # r_wf = x_w - x_f
+        rho0, c = coeff[(types[fl], types[fl])][:2]
+        B = c * c * rho0 / 7
+        rs = max(rho[fl], rho0) if floor else rho[fl]
+        P = B * ((rs / rho0) ** 7 - 1)
+        W = sig * float(kernel_f_df(kind, r[p] / h)[0])
+        acc.setdefault(w, np.zeros(4))
+        acc[w] += [(P + rho[fl] * float(np.dot(g, rwf[:len(g)]))) * W, W, rho0 * W, B * W]
+    out = {}
+    for w, (spw, sw, srho0, sB) in acc.items():
+        P = spw / sw
+        rw = srho0 / sw * max(P / (sB / sw) + 1, 0.01) ** (1 / 7)
+        out[w] = P / rw ** 2
+    return out
 
 
 def rest_wall_energy(x, types, mass, box, kind, h, rest, solid, dim=2):

@@ -127,3 +127,22 @@ def test_the_rest_wall_table_reaches_low_angles_without_a_film():
     assert cli.main(["calibrate", "--theta", "20", "--wall", "rest"]) == 0
     with pytest.raises(ValueError, match="known walls"):
         calibrate.alpha2_for(20.0, wall="glass")
+
+
+def test_the_rest_wall_at_the_second_spacing():
+    """The rest wall's table at L0 = 5e-5 m (sweep cal_theta_rest_5e5): monotone from > 130 to
+    < 20 deg without a film; the same alpha2 gives the 2.5e-5 m table's angle within 2 deg down to
+    52 deg (measured: within 2.0), within 3.5 deg below (the thin drops: 30.1 against 26.9 deg at
+    6e-4 J); --theta 20 --wall rest_5e5 names the spacing in its deck variables."""
+    t = calibrate.read_table(os.path.join(calibrate.TABLES, "theta_vs_alpha2_rest_5e5.csv"))
+    fine = calibrate.read_table(os.path.join(calibrate.TABLES, "theta_vs_alpha2_rest.csv"))
+    order = np.argsort(t["alpha2"])
+    assert np.all(np.diff(t["theta"][order]) < 0)
+    assert t["theta"].max() > 130 and t["theta"].min() < 20
+    assert np.all(t["film_fraction"] <= 0.01)
+    for a2, th in zip(t["alpha2"], t["theta"]):
+        if fine["alpha2"].min() <= a2 <= fine["alpha2"].max():
+            ref = np.interp(a2, np.sort(fine["alpha2"]), fine["theta"][np.argsort(fine["alpha2"])])
+            assert abs(th - ref) < (2.05 if th > 50 else 3.5), (a2, th, ref)
+    line = calibrate.deck_variables(calibrate.identify(theta=20.0, wall="rest_5e5"), wall="rest_5e5")
+    assert "-var L0 5e-5" in line and "-var alpha2 0.000" in line

@@ -125,3 +125,21 @@ def test_segment_relations():
         w = math.sqrt(R * R - (d + R * math.cos(t)) ** 2)
         assert surface.base_half_width(d, w, t) == pytest.approx(a, rel=1e-12)
     assert math.isnan(surface.cap_angle_from_area(0.0, 1.0))
+
+
+def test_a_drop_thin_over_the_window_gets_its_area_estimate_though_it_landed_tall(tmp_path):
+    """A wetting drop is tall as it lands and thin once spread: the frames before t_start have a
+    circle, the window's have none.  The result is the window's area/base angle, flagged (it was
+    None: a calibration sweep's 30, 19 and 16 deg drops at L0 = 5e-5 m had no angle)."""
+    frames = [sessile_cap(70, 40, 2.5e-5, 0.1, 1), sessile_cap(70, 40, 2.5e-5, 0.1, 2)]
+    t = math.radians(30)
+    f = (t - math.sin(t) * math.cos(t)) / math.sin(t) ** 2
+    area = (math.radians(70) - math.sin(math.radians(70)) * math.cos(math.radians(70))) / \
+        math.sin(math.radians(70)) ** 2 * (20 * 2.5e-5) ** 2
+    n = 2 * math.sqrt(area / f) / 2.5e-5
+    frames += [sessile_cap(30, n, 2.5e-5, 0.1, 3 + k) for k in range(3)]
+    a = sessile.SessileContactAngle(make_sessile_run(tmp_path, frames), t_start=0.002).run()
+    s = a.results.summary
+    assert np.isfinite(a.results.theta[:2]).all() and not np.isfinite(a.results.theta[2:]).any()
+    assert s["angle"] == pytest.approx(30, abs=2.0) and s["angle"] == s["theta_area"]
+    assert s["angle_method"].startswith("area/base")

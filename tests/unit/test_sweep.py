@@ -271,6 +271,25 @@ def test_collect_runs_the_cli_analysis_of_each_case(tmp_path):
     assert table["gamma"][:2] == pytest.approx([0.2, 0.3], rel=0.02)
 
 
+def test_analysis_dump_names_the_file_the_analysis_reads(tmp_path):
+    """analysis_dump: each case's analysis reads that file of its folder (the tube's equil.dump
+    of a stop_after_equil sweep), and a re-collect with another file is not served from the
+    cache of the first."""
+    d = {"name": "drops", "deck": "inputs/droplet.in", "grid": {"gamma_true": [0.2]},
+         "analysis": "droplet", "analysis_dump": "other.dump"}
+    s = sweep.sweep_from_dict(d, root=str(tmp_path))
+    assert s.analysis_dump == "other.dump"
+    case = s.cases[0]
+    os.makedirs(case.out)
+    make_droplet_run(pathlib.Path(case.out), gamma=0.2)
+    os.rename(os.path.join(case.out, "droplet.dump"), os.path.join(case.out, "other.dump"))
+    sweep.write_status(case, {"status": "done", "wall_time": 1.0, "variables": case.lammps_variables()})
+    row = sweep.collect(s)[0]
+    assert row["gamma"] == pytest.approx(0.2, rel=0.02), row
+    s.analysis_dump = None                     # the scene's own dump: not there, so an error row
+    assert "no dump" in sweep.collect(s)[0]["analysis_error"]
+
+
 @needs_lmp
 def test_cli_runs_and_collects(tmp_path, capsys):
     path = tmp_path / "box.json"
