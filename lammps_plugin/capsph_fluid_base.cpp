@@ -318,8 +318,10 @@ void CapsphFluidBase::build_pair_table()
     }
   any_smooth_ivf = 0;
   any_adami = 0;
-  for (const auto &q : pc) any_smooth_ivf = any_smooth_ivf || q.sref > 0.0;
-  for (const auto &q : pc) any_adami = any_adami || q.adami != 0.0;
+  for (const auto &q : pc) {
+    any_smooth_ivf = any_smooth_ivf || q.sref > 0.0;
+    any_adami = any_adami || q.adami != 0.0;
+  }
   pc_dirty = 0;
   sorted_inum = -1;
 }

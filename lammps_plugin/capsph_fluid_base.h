@@ -90,8 +90,8 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   // model before 2026-12, which pumps energy into near-wall liquid); fixed: the solid's own P;
   // rest: the liquid's rest pressure on both sides of the pair and the solid outside the
   // liquid's continuity (a pair potential: capsph_model.h rest_wall_energy); adami: the solid
-  // carries its liquid neighbours' Shepard-averaged pressure (Adami, Hu & Adams 2012) and stays
-  // out of the liquid's continuity (capsph_model.h adami_wall_pressure)
+  // carries its liquid neighbours' Shepard-averaged pressure (Adami, Hu & Adams 2012) and counts
+  // once in the liquid's continuity (capsph_model.h adami_wall_pressure)
   enum { BOUNDARY_MIRROR = 0, BOUNDARY_FIXED = 1, BOUNDARY_MIRROR_MOMENTUM = 2, BOUNDARY_REST = 3,
          BOUNDARY_ADAMI = 4 };
 

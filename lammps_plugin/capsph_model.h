@@ -193,9 +193,9 @@ inline double rest_wall_energy(double mi, double mj, double prest, double W) { r
    liquid neighbours' pressures plus the hydrostatic part of the body acceleration g,
      P_w = [sum_f P_f W_wf + g . sum_f rho_f r_wf W_wf] / sum_f W_wf,   r_wf = x_w - x_f,
    0 without a liquid neighbour, and the density of the liquid's EOS at that pressure (Eq. 3.16
-   inverted).  The pair then uses P_w / rho_w^2 on the solid's side (Eq. 3.31).  As the rest wall
-   it stays out of the liquid's continuity: the pressure follows the liquid's, with no memory of
-   how a particle came to the wall (docs/calibration.md "Wetting"). */
+   inverted).  The pair then uses P_w / rho_w^2 on the solid's side (Eq. 3.31), and the solid
+   counts once in the liquid's continuity (0 or 2 times the wall went unstable); that share keeps
+   the memory of how a particle came to the wall (docs/calibration.md "Wetting"). */
 inline double adami_wall_pressure(double sum_pw, double sum_grw, double sum_w)
 {
   return sum_w > 0.0 ? (sum_pw + sum_grw) / sum_w : 0.0;
