@@ -100,7 +100,7 @@ def run_slip_table(args) -> int:
 
 
 def run_young_table(args) -> int:
-    return run_table(lambda: young_table.young_table(args.plate_root, args.tube_root, args.out),
+    return run_table(lambda: young_table.young_table(args.roots, args.out, args.name),
                      young_table.summary_line)
 
 
@@ -163,10 +163,13 @@ def parser() -> argparse.ArgumentParser:
     sl.add_argument("--t-start", type=float, default=0.035, help="average after this time (s); default 0.035")
     sl.add_argument("--out", help="output folder (default ROOT)")
     sl.set_defaults(handler=run_slip_table)
-    y = sub.add_parser("young-table", help="Young's angle on the plate and in the tube against the scene's size",
-                       description=young_table.__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    y.add_argument("plate_root", metavar="PLATE_ROOT", help="the young_plate_approach sweep's folder")
-    y.add_argument("tube_root", metavar="TUBE_ROOT", help="the young_tube_width sweep's folder")
+    y = sub.add_parser("young-table", help="Young's angle on the plate and in the tube against the scene's size, "
+                       "alpha2 and spacing", description=young_table.__doc__,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    y.add_argument("roots", metavar="ROOT", nargs="+",
+                   help="sweep folders of sessile drops (young_plate_*) and tube equilibria (young_tube_*), or a "
+                        "Young table's csv written before, in any order")
+    y.add_argument("--name", default="young_sizes", help="the output files' name (default young_sizes)")
     y.add_argument("--out", default=".", help="output folder (default: here)")
     y.set_defaults(handler=run_young_table)
     b = sub.add_parser("bridge-table", help="rupture-mode and transfer-ratio table and plots of a set of bridge runs",
