@@ -20,8 +20,8 @@ blocked error and steadiness.  From the rows:
 - ``spacings``: per scene, size, alpha2, g and approach run at two L0 or more, the angle at each.
 
 A Young table's csv written before may be given among the sweeps' folders: its rows join the new
-ones.  Where two folders hold the same case (scene, size, L0, alpha2, g, approach), the later
-folder's row is kept (scene, size, L0, alpha2, av, g, approach).  Writes ``young_sizes.csv`` / ``.json`` and ``young_sizes.png`` (``--name``: another name).
+ones.  Where two folders hold the same case (scene, size, L0, alpha2, av, g, approach), the
+later folder's row is kept.  Writes ``young_sizes.csv`` / ``.json`` and ``young_sizes.png`` (``--name``: another name).
 """
 from __future__ import annotations
 
@@ -82,15 +82,23 @@ def scene_rows(results_csv: str, scene: str | None = None) -> list:
     return rows
 
 
+def grouped(rows: list, key: tuple) -> dict:
+    """The rows by their values of the columns ``key``, in the keys' sorted order."""
+    out = {}
+    for r in rows:
+        out.setdefault(tuple(r[c] for c in key), []).append(r)
+    return dict(sorted(out.items()))
+
+
 LIMIT_KEY = ("scene", "L0", "alpha2", "av", "g", "approach")
 
 
 def extrapolate(rows: list) -> list:
-    """Per (scene, L0, alpha2, g, approach) with two or more sizes: the angle at 1/size = 0 (a
-    straight line in 1/size, least squares), with the error from the points' blocked errors."""
+    """Per (scene, L0, alpha2, av, g, approach) with two or more sizes: the angle at 1/size = 0
+    (a straight line in 1/size, least squares), with the error from the points' blocked errors."""
     out = []
-    for key in sorted({tuple(r[c] for c in LIMIT_KEY) for r in rows}):
-        g = sorted((r for r in rows if tuple(r[c] for c in LIMIT_KEY) == key), key=lambda r: r["size_mm"])
+    for key, group in grouped(rows, LIMIT_KEY).items():
+        g = sorted(group, key=lambda r: r["size_mm"])
         if len(g) < 2:
             continue
         x = np.array([1.0 / r["size_mm"] for r in g])
@@ -115,7 +123,7 @@ def largest(rows: list) -> dict:
     err = max(max(r["theta_err"] for r in sel), 0.5 * (max(th) - min(th)))
     return {"size_mm": top, "theta": float(np.mean(th)), "theta_err": float(err),
             "approaches": sorted(r["approach"] for r in sel),
-            "steady": all(r["steady"] in ("steady", "True", True) for r in sel)}
+            "steady": all(r["steady"] == "steady" for r in sel)}
 
 
 PAIR_KEY = ("L0", "alpha2", "av", "g")
@@ -125,8 +133,8 @@ def pairs(rows: list) -> list:
     """Per (L0, alpha2, av, g) with both scenes: the plate at its largest size against the tube at
     its largest, and their difference."""
     out = []
-    for key in sorted({tuple(r[c] for c in PAIR_KEY) for r in rows}):
-        by = {sc: [r for r in rows if tuple(r[c] for c in PAIR_KEY) == key and r["scene"] == sc] for sc in SCENES}
+    for key, group in grouped(rows, PAIR_KEY).items():
+        by = {sc: [r for r in group if r["scene"] == sc] for sc in SCENES}
         if not all(by.values()):
             continue
         p, t = largest(by["plate"]), largest(by["tube"])
@@ -140,10 +148,10 @@ SPACING_KEY = ("scene", "size_mm", "alpha2", "av", "g", "approach")
 
 
 def spacings(rows: list) -> list:
-    """Per (scene, size, alpha2, g, approach) run at two L0 or more: the angle at each L0."""
+    """Per (scene, size, alpha2, av, g, approach) run at two L0 or more: the angle at each L0."""
     out = []
-    for key in sorted({tuple(r[c] for c in SPACING_KEY) for r in rows}):
-        sel = sorted((r for r in rows if tuple(r[c] for c in SPACING_KEY) == key), key=lambda r: -r["L0"])
+    for key, group in grouped(rows, SPACING_KEY).items():
+        sel = sorted(group, key=lambda r: -r["L0"])
         if len({r["L0"] for r in sel}) < 2:
             continue
         out.append({**dict(zip(SPACING_KEY, key)), "L0": [r["L0"] for r in sel],
@@ -185,32 +193,29 @@ def young_table(roots, out: str, name: str = "young_sizes") -> dict:
     if not rows:
         raise FileNotFoundError(f"{', '.join(map(str, roots))}: no finished case with an angle")
     rows = list({tuple(r[c] for c in CASE_KEY): r for r in rows}.values())    # a later folder's case wins
-    limits = extrapolate(rows)
+    limits, pair_rows = extrapolate(rows), pairs(rows)
     os.makedirs(out, exist_ok=True)
     cols = {k: [r[k] for r in rows] for k in rows[0]}
     files = {"csv": write_csv(os.path.join(out, f"{name}.csv"), cols),
              "json": write_json(os.path.join(out, f"{name}.json"),
-                                {"rows": rows, "limits": limits, "pairs": pairs(rows), "spacings": spacings(rows)})}
-    files["plot"] = plot_sizes(os.path.join(out, f"{name}.png"), rows, limits)
+                                {"rows": rows, "limits": limits, "pairs": pair_rows, "spacings": spacings(rows)})}
+    files["plot"] = plot_sizes(os.path.join(out, f"{name}.png"), rows, limits, pair_rows)
     return files
 
 
-def plot_sizes(path: str, rows: list, limits: list) -> str:
+def plot_sizes(path: str, rows: list, limits: list, pair_rows: list) -> str:
     """Left: the angle against 1/size, per scene, approach and g (filled: with gravity), of the
-    (L0, alpha2) run at the most sizes; right: the plate's angle against the tube's at their
+    (L0, alpha2, av) run at the most sizes; right: the plate's angle against the tube's at their
     largest sizes (``pairs``) with the issue's +- 2 deg band."""
     fig, (ax, bx) = plots.figure(ncols=2, size=(5.3, 4.3))
     style = {("plate", "above"): ("o", "C0"), ("plate", "below"): ("s", "C1"),
              ("tube", "above"): ("^", "C2"), ("tube", "below"): ("v", "C3")}
-    # the size study: the (L0, alpha2) run at the most sizes and cases; the others are in the pairs
-    groups = sorted({(r["L0"], r["alpha2"], r["av"]) for r in rows},
-                    key=lambda grp: (-len({(r["scene"], r["size_mm"]) for r in rows if (r["L0"], r["alpha2"], r["av"]) == grp}),
-                                     -sum((r["L0"], r["alpha2"], r["av"]) == grp for r in rows)))
-    grp = groups[0]
+    # the size study: the (L0, alpha2, av) run at the most sizes and cases; the others are in the pairs
+    groups = grouped(rows, ("L0", "alpha2", "av"))
+    grp = min(groups, key=lambda k: (-len({(r["scene"], r["size_mm"]) for r in groups[k]}), -len(groups[k])))
     for (scene, approach), (marker, color) in style.items():
         for g, fill in ((0.0, "none"), (9.8, color)):
-            sel = [r for r in rows if (r["scene"], r["approach"], r["g"], r["L0"], r["alpha2"], r["av"])
-                   == (scene, approach, g) + grp]
+            sel = [r for r in groups[grp] if (r["scene"], r["approach"], r["g"]) == (scene, approach, g)]
             if not sel:
                 continue
             ax.errorbar([1.0 / r["size_mm"] for r in sel], [r["theta"] for r in sel],
@@ -225,7 +230,7 @@ def plot_sizes(path: str, rows: list, limits: list) -> str:
     ax.set_ylabel("static angle [deg]")
     ax.set_xlim(left=0.0)
     ax.legend(fontsize=6.5)
-    pr = pairs(rows)
+    pr = pair_rows
     for q in pr:
         bx.errorbar(q["tube"]["theta"], q["plate"]["theta"], xerr=q["tube"]["theta_err"],
                     yerr=q["plate"]["theta_err"], fmt=("o" if q["L0"] >= 5e-5 else "D") if q["av"] >= 0.5 else "s",
@@ -249,7 +254,6 @@ def plot_sizes(path: str, rows: list, limits: list) -> str:
 
 
 def summary_line(files: dict) -> str:
-    import json
     d = json.load(open(files["json"]))
     lim = ", ".join(f"{m['scene']} L0 {m['L0']:g} alpha2 {m['alpha2']:g} av {m['av']:g} g={m['g']:g} from {m['approach']}: {m['theta_inf']:.2f} +- {m['theta_inf_err']:.2f}"
                     for m in d["limits"])
