@@ -78,15 +78,45 @@ check_cxx_compiler_flag(-fopenmp-simd CAPSPH_HAVE_OMP_SIMD)
 if(CAPSPH_HAVE_OMP_SIMD)
   target_compile_options(capsph PRIVATE -fopenmp-simd)
 endif()
-# no errno from sqrt (a branch that stops vectorisation); nothing in the plugin reads errno
-target_compile_options(capsph PRIVATE -fno-math-errno)
-# the instruction set of this machine (AVX2/AVX-512 gathers for the pair chunks); off for a
-# plugin to be copied to other machines: -DCAPSPH_NATIVE=OFF
+# no errno from sqrt (a branch that stops vectorisation); nothing in the plugin reads errno.
+# No trapping floating-point arithmetic either: the pair functions' splines compute under a
+# condition, and without AVX-512's masked lanes the compiler may if-convert them into a
+# vector loop only when an operation on a lane that is not taken cannot trap (the values
+# are the same; nothing in LAMMPS or the plugin enables floating-point traps)
+target_compile_options(capsph PRIVATE -fno-math-errno -fno-trapping-math)
+# the instruction set the plugin is compiled for (AVX2/AVX-512 gathers for the pair chunks):
+# CAPSPH_ARCH = native (the default: this machine's CPU), an -march level such as x86-64-v3
+# (AVX2 + FMA) or x86-64-v2 (SSE4.2), or "" for the compiler's default target (a plugin to be
+# copied to any x86-64 machine; -DCAPSPH_NATIVE=OFF says the same); docs/speed-accuracy.md
+# gives the time of each
 option(CAPSPH_NATIVE "compile the plugin for this machine's CPU (-march=native)" ON)
 if(CAPSPH_NATIVE)
-  check_cxx_compiler_flag(-march=native CAPSPH_HAVE_MARCH_NATIVE)
-  if(CAPSPH_HAVE_MARCH_NATIVE)
-    target_compile_options(capsph PRIVATE -march=native)
+  set(CAPSPH_ARCH "native" CACHE STRING "-march= of the plugin (native, x86-64-v3, x86-64-v2; empty: the compiler's default)")
+else()
+  set(CAPSPH_ARCH "" CACHE STRING "-march= of the plugin (native, x86-64-v3, x86-64-v2; empty: the compiler's default)" FORCE)
+endif()
+if(CAPSPH_ARCH)
+  check_cxx_compiler_flag(-march=${CAPSPH_ARCH} CAPSPH_HAVE_MARCH_${CAPSPH_ARCH})
+  if(NOT CAPSPH_HAVE_MARCH_${CAPSPH_ARCH})
+    message(FATAL_ERROR "CAPSPH_ARCH=${CAPSPH_ARCH}: the compiler does not accept -march=${CAPSPH_ARCH}; "
+                        "give another level (native, x86-64-v3, x86-64-v2) or -DCAPSPH_ARCH= for its default")
   endif()
+  target_compile_options(capsph PRIVATE -march=${CAPSPH_ARCH})
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  # a portable plugin: its fast pair loop in three versions, chosen when it is loaded
+  # (capsph_fluid_kernel.cpp), if the compiler and the loader can
+  include(CheckCXXSourceCompiles)
+  check_cxx_source_compiles("__attribute__((target_clones(\"arch=x86-64-v4\", \"arch=x86-64-v3\", \"default\")))
+    int f(int x) { return x + 1; }
+    int main() { return f(0) - 1; }" CAPSPH_HAVE_TARGET_CLONES)
+  if(CAPSPH_HAVE_TARGET_CLONES)
+    target_compile_definitions(capsph PRIVATE CAPSPH_DISPATCH)
+  endif()
+endif()
+# the build target, for the bench's records (bench/run.py reads it from the plugin's directory)
+if(CAPSPH_ARCH)
+  file(WRITE "${CMAKE_BINARY_DIR}/capsph_target.txt" "${CAPSPH_ARCH}\n")
+else()
+  file(WRITE "${CMAKE_BINARY_DIR}/capsph_target.txt" "generic\n")
 endif()
 set_target_properties(capsph PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-rdynamic")

@@ -18,6 +18,13 @@ Three scenes:
 
     .venv/bin/python bench/run.py                 # the full table, 5 rounds (~7 min)
     .venv/bin/python bench/run.py --smoke         # a few steps, to check the harness
+    .venv/bin/python bench/run.py --plugin native=build/capsph.so --plugin v3=/tmp/b-v3/capsph.so
+                                                  # several builds of the plugin side by side:
+                                                  # each of our cases runs once per build and
+                                                  # round, beside the same baseline run
+
+Each row records the plugin's build target (the CAPSPH_ARCH its CMake wrote beside it, in
+capsph_target.txt) and the CPU (model, clock, vector extensions) it ran on.
 
 Writes bench/results.csv and bench/results.md (ratios measured side by side in one run;
 absolute numbers depend on the machine and its load).  Not a test: the machine is noisy.
@@ -28,6 +35,7 @@ import argparse
 import glob
 import hashlib
 import os
+import platform
 import re
 import statistics
 import subprocess
@@ -87,8 +95,60 @@ def settled_state(L0: float, tequil: float) -> str:
     return path
 
 
-def run_once(scene, model, reach, size, steps, nprocs):
-    cmd = ["lmp", "-in", DECKS[scene], "-log", "none", "-var", "plugin", PLUGIN, "-var", "model", model,
+def build_target(plugin: str) -> str:
+    """The -march level the plugin was compiled for (capsph_target.txt beside it, written by
+    CMakeLists.txt: native, x86-64-v3, ..., or generic); "unknown" without the file."""
+    path = os.path.join(os.path.dirname(os.path.abspath(plugin)), "capsph_target.txt")
+    try:
+        with open(path) as fh:
+            return fh.read().strip() or "generic"
+    except OSError:
+        return "unknown"
+
+
+def cpu_description() -> dict:
+    """The CPU the bench runs on: its model name, nominal clock (MHz, as the kernel reports
+    it) and widest vector extension (avx512f, avx2, sse4_2 ...)."""
+    model, mhz, flags = platform.processor() or "unknown", float("nan"), set()
+    try:
+        with open("/proc/cpuinfo") as fh:
+            for line in fh:
+                key, _, value = line.partition(":")
+                key, value = key.strip(), value.strip()
+                if key == "model name":
+                    model = value
+                elif key == "cpu MHz" and mhz != mhz:
+                    mhz = float(value)
+                elif key == "flags" and not flags:
+                    flags = set(value.split())
+    except OSError:
+        pass
+    vector = next((f for f in ("avx512f", "avx2", "avx", "sse4_2", "sse2") if f in flags), "unknown")
+    return {"cpu": model, "cpu_mhz": mhz, "cpu_vector": vector, "cpu_fma": "fma" in flags,
+            "cores": os.cpu_count()}
+
+
+def parse_plugins(specs):
+    """--plugin LABEL=PATH (or PATH, labelled by its build target) into [(label, path)]."""
+    if not specs:
+        return [(build_target(PLUGIN), PLUGIN)]
+    out = []
+    for spec in specs:
+        label, sep, path = spec.partition("=")
+        if not sep:
+            label, path = build_target(spec), spec
+        path = os.path.abspath(path)
+        if not os.path.exists(path):
+            raise SystemExit(f"bench/run.py: --plugin {spec}: no plugin at {path} (build one with "
+                             f"cmake -DCAPSPH_ARCH=<target>, see the README)")
+        out.append((label, path))
+    if len({lab for lab, _ in out}) != len(out):
+        raise SystemExit(f"bench/run.py: --plugin labels must differ: {[lab for lab, _ in out]}")
+    return out
+
+
+def run_once(scene, model, reach, size, steps, nprocs, plugin=PLUGIN):
+    cmd = ["lmp", "-in", DECKS[scene], "-log", "none", "-var", "plugin", plugin, "-var", "model", model,
            "-var", "steps", str(steps)]
     if scene == "box":
         cmd += ["-var", "reach", str(reach), "-var", "N", str(size["N"])]
@@ -126,33 +186,52 @@ def main(argv=None):
     p.add_argument("--steps", type=int, default=100)
     p.add_argument("--repeats", type=int, default=5, help="rounds (the ratios' medians are over them)")
     p.add_argument("--out", default=os.path.join(ROOT, "bench"))
+    p.add_argument("--plugin", action="append", metavar="[LABEL=]PATH",
+                   help="a build of the plugin to time (repeat for several, side by side); "
+                        "default: build/capsph.so")
+    p.add_argument("--models", nargs="+", metavar="MODEL",
+                   help="only the cases of these models (e.g. taitwater fused capillary: the "
+                        "baselines and the one-pass style); default: every case")
     a = p.parse_args(argv)
+    plugins = parse_plugins(a.plugin)
+    cases = [c for c in CASES if not a.models or c[2] in a.models]
+    if not any(c[2] == "taitwater" for c in cases):
+        raise SystemExit("bench/run.py: --models needs taitwater (every ratio is against it)")
+    targets = {label: build_target(path) for label, path in plugins}
+    cpu = cpu_description()
     if a.smoke:
         a.n, a.nx, a.ny, a.steps, a.repeats = 40, 20, 20, 5, 1
     L0s, tequil = (1e-4, 0.002) if a.smoke else (2.5e-5, 0.015)
     size = {"N": a.n, "NX": a.nx, "NY": a.ny, "L0_settled": L0s, "settled": settled_state(L0s, tequil)}
+    print(f"CPU: {cpu['cpu']} ({cpu['cpu_mhz']:.0f} MHz, {cpu['cpu_vector']}, {cpu['cores']} cores); "
+          f"plugins: {', '.join(f'{lab} ({targets[lab]})' for lab, _ in plugins)}", flush=True)
+    # the runs: the baseline (LAMMPS's own style) once per round, each of our cases once per
+    # plugin and round, serial and two ranks back to back
+    runs = [(label, scene, model, reach, plugins[0][0] if model == "taitwater" else plab, ppath)
+            for label, scene, model, reach in cases
+            for plab, ppath in (plugins[:1] if model == "taitwater" else plugins)]
     samples = {}
     for rep in range(a.repeats):
-        for label, scene, model, reach in CASES:
+        for label, scene, model, reach, plab, ppath in runs:
             for nprocs in (1, 2):
-                r = run_once(scene, model, reach, size, a.steps * STEP_FACTOR.get(scene, 1), nprocs)
-                samples.setdefault((nprocs, label), []).append(r)
-                print(f"round {rep + 1}  np {nprocs}  {label:60s} {r['time']:8.3f} s", flush=True)
+                r = run_once(scene, model, reach, size, a.steps * STEP_FACTOR.get(scene, 1), nprocs, ppath)
+                samples.setdefault((nprocs, label, plab), []).append(r)
+                print(f"round {rep + 1}  np {nprocs}  {plab:10s} {label:60s} {r['time']:8.3f} s", flush=True)
     rows = []
     for nprocs in (1, 2):
-        for label, scene, model, reach in CASES:
-            rs = samples[(nprocs, label)]
+        for label, scene, model, reach, plab, _ in runs:
+            rs = samples[(nprocs, label, plab)]
             times = [r["time"] for r in rs]
             t = statistics.median(times)
             r0 = rs[0]
             rows.append({"ranks": nprocs, "case": label, "scene": scene, "model": model, "reach_L0": reach,
-                         "atoms": r0["atoms"], "steps": r0["steps"], "time_s": t,
-                         "particle_steps_per_s": r0["atoms"] * r0["steps"] / t,
+                         "plugin": plab, "build_target": targets[plab], "atoms": r0["atoms"], "steps": r0["steps"],
+                         "time_s": t, "particle_steps_per_s": r0["atoms"] * r0["steps"] / t,
                          "ns_per_pair": 1e9 * t / (r0["steps"] * r0["pairs"]) if r0["pairs"] else float("nan"),
                          "pairs": r0["pairs"], "neigh_builds": r0["builds"],
                          "pair_fraction": statistics.median(r["pair_time"] for r in rs) / t,
                          "neigh_fraction": statistics.median(r["neigh_time"] for r in rs) / t,
-                         "repeats": len(times), "spread": (max(times) - min(times)) / t})
+                         "repeats": len(times), "spread": (max(times) - min(times)) / t, **cpu})
     # hybrid/overlay prints no pair count (its sub-lists are skips of the master list): its
     # pairs are those of the one-pass style on the same particles and reach
     for r in rows:
@@ -167,8 +246,9 @@ def main(argv=None):
     for r in rows:
         base = next(b for b in rows if b["model"] == "taitwater" and b["reach_L0"] == r["reach_L0"]
                     and b["ranks"] == r["ranks"] and b["scene"] == r["scene"])
-        mine, theirs = samples[(r["ranks"], r["case"])], samples[(r["ranks"], base["case"])]
-        serial = samples[(1, r["case"])]
+        mine = samples[(r["ranks"], r["case"], r["plugin"])]
+        theirs = samples[(r["ranks"], base["case"], base["plugin"])]
+        serial = samples[(1, r["case"], r["plugin"])]
         ratios = [m["time"] / b["time"] for m, b in zip(mine, theirs)]
         r["time_vs_baseline"] = statistics.median(ratios)
         r["ratio_range"] = f"{min(ratios):.2f}-{max(ratios):.2f}"
@@ -179,6 +259,7 @@ def main(argv=None):
     tag = "smoke_" if a.smoke else ""
     write_rows(os.path.join(a.out, f"{tag}results.csv"), os.path.join(a.out, f"{tag}results.md"), rows, [
         ("ranks", lambda r: f"{r['ranks']}"), ("case", lambda r: r["case"]),
+        ("plugin (build target)", lambda r: "" if r["model"] == "taitwater" else f"{r['plugin']} ({r['build_target']})"),
         ("particle-steps/s", lambda r: f"{r['particle_steps_per_s']:.4g}"),
         ("ns per pair", lambda r: f"{r['ns_per_pair']:.3g}"),
         ("time vs LAMMPS sph/taitwater at equal reach", lambda r: f"{r['time_vs_baseline']:.2f}"),
@@ -188,7 +269,9 @@ def main(argv=None):
         ("list builds", lambda r: f"{r['neigh_builds']}"), ("spread", lambda r: f"{r['spread']:.2f}")],
         title=f"# capsph benchmark ({a.steps} steps, the settled tube {a.steps * STEP_FACTOR['settled']}; "
               f"median of {a.repeats} rounds; box {rows[0]['atoms']} "
-              f"particles, tube mix {atoms_of(rows, 'mix')}, settled tube {atoms_of(rows, 'settled')})")
+              f"particles, tube mix {atoms_of(rows, 'mix')}, settled tube {atoms_of(rows, 'settled')}; "
+              f"{cpu['cpu']}, {cpu['cpu_mhz']:.0f} MHz, {cpu['cpu_vector']}{' + fma' if cpu['cpu_fma'] else ''}, "
+              f"{cpu['cores']} cores)")
     print(f"wrote {os.path.join(a.out, tag + 'results.md')}")
     return 0
 

@@ -7,10 +7,10 @@
      IVF (Eqs. 3.27-3.30) and the wall force (Monaghan & Kajtar 2009),
    every formula from capsph_model.h.  Each run is split at the build into contact pairs
    (within the IVF's or the wall's reach: every term, a plain loop), near pairs (SPH and
-   IPF) and far pairs (IPF alone), the last two in `omp simd` loops (gathers and conflict-
-   free scatters: the j of one i are distinct).  The loop is templated on the kernel, z or
-   not, the IPF form (none, attraction, core), delta-SPH and the solid terms, so that a term
-   that is off costs nothing.  Steps that tally per-atom energy or a pair virial take a
+   IPF) and far pairs (IPF alone), the last two in chunks of an `omp simd` loop (gathers, the
+   pair terms into a buffer) and a scalar loop that adds the j parts.  The loop is templated
+   on the kernel, z or not, the IPF form (none, attraction, core), delta-SPH and the solid
+   terms, so that a term that is off costs nothing.  Steps that tally per-atom energy or a pair virial take a
    plain loop over every pair with the same pair function. */
 
 #include "capsph_fluid_base.h"
@@ -30,6 +30,14 @@
 
 using namespace LAMMPS_NS;
 using namespace CapsphModel;
+
+/* a plugin built for any x86-64 (CMakeLists.txt: CAPSPH_ARCH empty) carries the fast loop for
+   AVX-512, for AVX2 + FMA and for the baseline, and the loader picks the one the CPU runs */
+#if defined(CAPSPH_DISPATCH)
+#define CAPSPH_LOOP_TARGETS __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define CAPSPH_LOOP_TARGETS
+#endif
 
 namespace {
 
@@ -134,6 +142,13 @@ inline void fluid_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom &a
   o.fpair = fpair;
 }
 
+/* the pair parts of j from one chunk of a vector loop, added to j by the scalar loop after it
+   (CHUNK pairs: the buffer stays in the L1 cache) */
+constexpr int CHUNK = 64;
+struct PairBuffer {
+  alignas(64) double fx[CHUNK], fy[CHUNK], fz[CHUNK], drho[CHUNK], sx[CHUNK], sy[CHUNK], sz[CHUNK];
+};
+
 // the i sums of a pair loop, and the arrays the plain loops write
 struct ISums {
   double fx = 0.0, fy = 0.0, fz = 0.0, drho = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
@@ -144,6 +159,27 @@ struct Arrays {
   int nlocal, newton;
   const double *ws;         // smooth IVF weight sums (nullptr: none)
 };
+
+/* the j parts of one chunk (Newton's third law; not for a ghost j with newton off): the
+   force, and for SPH pairs (SPH = true) the continuity rate and the XSPH sum */
+template <int DIM, bool SPH>
+inline void add_j_parts(const PairBuffer &buf, const int *jc, int n, const Arrays &A)
+{
+  for (int t = 0; t < n; t++) {
+    const int j = jc[t];
+    if (!A.newton && j >= A.nlocal) continue;
+    A.f[3 * j] -= buf.fx[t];
+    A.f[3 * j + 1] -= buf.fy[t];
+    if (DIM == 3) A.f[3 * j + 2] -= buf.fz[t];
+    if (!SPH) continue;
+    A.drho[j] += buf.drho[t];
+    if (A.xs) {
+      A.xs[3 * j] += buf.sx[t];
+      A.xs[3 * j + 1] += buf.sy[t];
+      if (DIM == 3) A.xs[3 * j + 2] += buf.sz[t];
+    }
+  }
+}
 
 /* one pair with every term and z: the i sums, the j parts (Newton's third law; not for a
    ghost j with newton off); returns the pair's output (for per-pair tallies) */
@@ -284,7 +320,7 @@ static Consts loop_consts(int kernel, double h, int dim, double C, double D, dou
 ------------------------------------------------------------------------- */
 
 template <class K, int DIM, int IPF, bool DELTA, bool SOLID>
-void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
+CAPSPH_LOOP_TARGETS void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
 {
   const double *const __restrict xx = atom->x[0];
   const double *const __restrict vv = atom->vest[0];
@@ -305,6 +341,7 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
   const Arrays arr = {xx, vv, rho, pf, ff, drho, do_xsph ? xs : nullptr, nlocal, newton_pair,
                       any_smooth_ivf ? ivf_wsum : nullptr};
 
+  PairBuffer buf;
   for (int ii = ii_begin; ii < ii_end; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -341,57 +378,62 @@ void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
         szi += ci.sz;
       }
 
-      /* near pairs (within the SPH support): SPH and IPF.  The j parts are added in the same
-         loop: the j of one i are distinct, so the gathers and scatters of a vector do not
-         conflict; with newton off a ghost j gets a zero (jw = 0) */
+      /* near pairs (within the SPH support): SPH and IPF; far pairs (beyond it until the next
+         build): the IPF alone.  Each in chunks of two loops: an `omp simd` loop that gathers
+         the j and computes the pairs into a buffer (a vector loop on any x86-64, since it
+         stores nothing through j), then a scalar loop that adds the j parts (AVX2 and older
+         have no scatter store, which kept the one-loop form scalar there) */
+      for (int q0 = sg[2]; q0 < sg[3]; q0 += CHUNK) {
+        const int n = std::min(CHUNK, sg[3] - q0);
+        const int *const __restrict jc = js + q0;
 #pragma omp simd reduction(+ : fxi, fyi, fzi, drhoi, sxi, syi, szi)
-      for (int q = sg[2]; q < sg[3]; q++) {
-        const int j = js[q];
-        const double jw = (newton_pair || j < nlocal) ? 1.0 : 0.0;
-        const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
-        const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
-        const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
-        const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
-        PairOut o;
-        fluid_pair<K, IPF, DELTA, false, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz, dvx, dvy,
-                                                 dvz, rho[j], pf[j], 0.0, o);
-        fxi += dx * o.fpair;
-        fyi += dy * o.fpair;
-        fzi += dz * o.fpair;
-        drhoi += o.drho_i;
-        const double fj = jw * o.fpair;
-        ff[3 * j] -= dx * fj;
-        ff[3 * j + 1] -= dy * fj;
-        if (DIM == 3) ff[3 * j + 2] -= dz * fj;
-        drho[j] += jw * o.drho_j;
-        if (do_xsph) {
-          const double wi = c.mj * o.wx, wj = jw * c.mi * o.wx;
+        for (int t = 0; t < n; t++) {
+          const int j = jc[t];
+          const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+          const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+          const double dvx = a.vx - vv[3 * j], dvy = a.vy - vv[3 * j + 1];
+          const double dvz = DIM == 3 ? a.vz - vv[3 * j + 2] : 0.0;
+          PairOut o;
+          fluid_pair<K, IPF, DELTA, false, false>(k, c, a, dx, dy, dz, dx * dx + dy * dy + dz * dz, dvx, dvy,
+                                                   dvz, rho[j], pf[j], 0.0, o);
+          fxi += dx * o.fpair;
+          fyi += dy * o.fpair;
+          fzi += dz * o.fpair;
+          drhoi += o.drho_i;
+          const double wi = c.mj * o.wx;
           sxi -= wi * dvx;
           syi -= wi * dvy;
           szi -= wi * dvz;
-          xs[3 * j] += wj * dvx;
-          xs[3 * j + 1] += wj * dvy;
-          if (DIM == 3) xs[3 * j + 2] += wj * dvz;
+          buf.fx[t] = dx * o.fpair;
+          buf.fy[t] = dy * o.fpair;
+          buf.fz[t] = dz * o.fpair;
+          buf.drho[t] = o.drho_j;
+          buf.sx[t] = c.mi * o.wx * dvx;
+          buf.sy[t] = c.mi * o.wx * dvy;
+          buf.sz[t] = c.mi * o.wx * dvz;
         }
+        add_j_parts<DIM, true>(buf, jc, n, arr);
       }
 
-      // far pairs: beyond the SPH support until the next build, the IPF alone
       if (IPF == 0) continue;
+      for (int q0 = sg[3]; q0 < sg[4]; q0 += CHUNK) {
+        const int n = std::min(CHUNK, sg[4] - q0);
+        const int *const __restrict jc = js + q0;
 #pragma omp simd reduction(+ : fxi, fyi, fzi)
-      for (int q = sg[3]; q < sg[4]; q++) {
-        const int j = js[q];
-        const double jw = (newton_pair || j < nlocal) ? 1.0 : 0.0;
-        const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
-        const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
-        double e;
-        const double fpair = ipf_fpair<IPF>(k, c.alpha_ipf, dx * dx + dy * dy + dz * dz, e);
-        fxi += dx * fpair;
-        fyi += dy * fpair;
-        fzi += dz * fpair;
-        const double fj = jw * fpair;
-        ff[3 * j] -= dx * fj;
-        ff[3 * j + 1] -= dy * fj;
-        if (DIM == 3) ff[3 * j + 2] -= dz * fj;
+        for (int t = 0; t < n; t++) {
+          const int j = jc[t];
+          const double dx = a.x - xx[3 * j], dy = a.y - xx[3 * j + 1];
+          const double dz = DIM == 3 ? a.z - xx[3 * j + 2] : 0.0;
+          double e;
+          const double fpair = ipf_fpair<IPF>(k, c.alpha_ipf, dx * dx + dy * dy + dz * dz, e);
+          fxi += dx * fpair;
+          fyi += dy * fpair;
+          fzi += dz * fpair;
+          buf.fx[t] = dx * fpair;
+          buf.fy[t] = dy * fpair;
+          buf.fz[t] = dz * fpair;
+        }
+        add_j_parts<DIM, false>(buf, jc, n, arr);
       }
     }
     ff[3 * i] += fxi;

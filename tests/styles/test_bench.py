@@ -31,6 +31,11 @@ def test_benchmark_smoke_writes_its_table(tmp_path):
     base = [r for r in rows if r["model"] == "taitwater"]
     assert all(float(r["time_vs_baseline"]) == 1.0 for r in base)
     assert (tmp_path / "smoke_results.md").read_text().count("\n| ") >= 24
+    # each row says which build of the plugin ran, and on which CPU (issue: speed on every CPU)
+    for r in rows:
+        assert r["build_target"] and r["build_target"] != "unknown", r["build_target"]
+        assert r["cpu"] and r["cpu_vector"] and r["plugin"]
+        assert float(r["cpu_mhz"]) > 0 or r["cpu_mhz"] == "nan"
 
 
 def test_accuracy_smoke_writes_its_table(tmp_path):
