@@ -229,7 +229,7 @@ void CapsphFluidBase::init_style()
   sorted_inum = -1;
 }
 
-/* h against the particle spacing (issue 14): no neighbour in the support is an error,
+/* h against the particle spacing (docs/pair_sph_tait.md): no neighbour in the support is an error,
    h < L0 a warning; units other than si a notice that the defaults are SI values */
 void CapsphFluidBase::check_spacing()
 {

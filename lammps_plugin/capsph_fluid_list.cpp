@@ -117,8 +117,8 @@ void CapsphFluidBase::sort_list()
 }
 
 /* ----------------------------------------------------------------------
-   setup (every run, after the neighbour list is built): overlapping particles
-   (issue 14): a pair with a term closer than overlap x L0 stops the run, naming both
+   setup (every run, after the neighbour list is built): overlapping particles: a pair
+   with a term closer than overlap x L0 stops the run, naming both
 ------------------------------------------------------------------------- */
 
 void CapsphFluidBase::setup() { check_overlaps(); }

@@ -220,7 +220,7 @@ void FixCapsphGuard::check(bool at_setup, bool at_exchange)
     }
     MPI_Bcast(info, 9, MPI_DOUBLE, owner, world);
     const int k = (int) info[8];
-    // a non-finite state or force: an overlap is the usual cause (issue 14)
+    // a non-finite state or force: an overlap is the usual cause (docs/fix_sph_guard.md)
     std::string cause = "the run went unstable";
     if ((k == 1 || k == 4) && fluid) {
       tagint ids[2];

@@ -117,7 +117,7 @@ void FixCapsphXSPH::init()
 }
 
 /* ----------------------------------------------------------------------
-   solids (issue 14): a solid type integrated as liquid; solid atoms moved by another
+   solids (docs/fix_sph_xsph.md): a solid type integrated as liquid; solid atoms moved by another
    fix (fix move) outside the 'solid' group (their vest would stay at rest: no IVF
    drag); a moved type the fluid does not declare solid; atoms nobody integrates that
    have a velocity.  Counted over all ranks; the message says what to add.

@@ -98,7 +98,7 @@ void PairCapsphIPF::init_style()
   CapsphAPI::request_pair_half(this, neighbor, instance_me);
 }
 
-/* a cutoff below the spacing (issue 14): no pair inside it, the IPF is exactly zero */
+/* a cutoff below the spacing (docs/pair_sph_ipf.md): no pair inside it, the IPF is exactly zero */
 void PairCapsphIPF::setup()
 {
   double **x = atom->x;

@@ -1,4 +1,4 @@
-"""The tube's angles against the spacing (issue 23 item 4; docs/tube.md "A resolved slip in the
+"""The tube's angles against the spacing (docs/tube.md "A resolved slip in the
 tube").
 
 Each source is ``CASE=ROOT``: a tube sweep folder holding ``tube_table.json`` (``python -m pylib

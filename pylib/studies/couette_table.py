@@ -1,4 +1,4 @@
-"""The IVF's slip length from Couette runs (issue 23 item 1; docs/tube.md "The slip length from
+"""The IVF's slip length from Couette runs (docs/tube.md "The slip length from
 a Couette flow").
 
 For every Couette run under the roots (``inputs/couette.in``, the ``couette_slip`` and

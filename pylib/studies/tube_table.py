@@ -84,7 +84,7 @@ def add_seed_spread(rows) -> list:
     """Each row gains ``theta_d_sd``, the seed-to-seed standard deviation of theta_d over the
     runs of its case (the same direction, U, eta*, L0 and eta; repeats differ only by their
     velocity-noise seed), NaN for a case run once, and ``n_seeds``; ``theta_d_unc`` is the larger
-    of the blocked error and that spread, the one an "n sigma" claim should use (issue 23)."""
+    of the blocked error and that spread, the one an "n sigma" claim should use."""
     key = ("direction", "U", "etastar", "L0", "eta")
     cases = {}
     for r in rows:

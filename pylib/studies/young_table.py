@@ -1,5 +1,5 @@
 """Young's angle on the plate and in the tube against the scene's size, the alpha2 and the spacing
-(issue 22; docs/calibration.md "Young's angle: the sizes and the approach").
+(docs/calibration.md "Young's angle: the sizes and the approach").
 
 Reads the results tables of sweeps of sessile drops (inputs/sessile.in: disc radius R0; e.g.
 ``young_plate_approach``, ``young_plate_angles``, ``young_plate_fine``) and of tube equilibria
