@@ -11,6 +11,7 @@ the 1e-12 L0 that round-off allows, and look at the growth with more steps.
     .venv/bin/python bench/compare_loops.py --a OLD/capsph.so --b build/capsph.so
     .venv/bin/python bench/compare_loops.py --a OLD/capsph.so --b build/capsph.so --steps 1 20 200
     .venv/bin/python bench/compare_loops.py --a OLD/capsph.so --b build/capsph.so --np 2 --newton off
+    .venv/bin/python bench/compare_loops.py --a OLD/capsph.so --b build/capsph.so --scenes mix --var ipfC=2e-4
 
 Prints one line per scene and step count and exits 1 if a difference exceeds --tol (L0).
 """
@@ -31,7 +32,8 @@ SCENES = {"box": ("bench/box.lmp", {"N": 60, "reach": 9.0, "model": "fused"}, No
           "mix": ("bench/tube_mix.lmp", {"NX": 40, "NY": 60, "model": "capillary"}, 2.5e-5)}
 
 
-def run_scene(scene: str, plugin: str, steps: int, workdir: str, nprocs: int = 1, newton: str = "on") -> str:
+def run_scene(scene: str, plugin: str, steps: int, workdir: str, nprocs: int = 1, newton: str = "on",
+              extra: dict = None) -> str:
     """The scene with ``plugin`` for ``steps`` steps; the path of its final dump."""
     deck, variables, _ = SCENES[scene]
     dump = os.path.join(workdir, f"{scene}_{steps}_{abs(hash(plugin))}_{nprocs}_{newton}.txt")
@@ -42,7 +44,7 @@ def run_scene(scene: str, plugin: str, steps: int, workdir: str, nprocs: int = 1
                  f"format float %.17g\n")
     cmd = ["lmp", "-in", wrapper, "-log", "none", "-var", "plugin", os.path.abspath(plugin),
            "-var", "steps", str(steps), "-var", "newton", newton]
-    for key, value in variables.items():
+    for key, value in dict(variables, **(extra or {})).items():
         cmd += ["-var", key, str(value)]
     if nprocs > 1:
         cmd = ["mpirun", "-np", str(nprocs)] + cmd
@@ -84,14 +86,17 @@ def main(argv=None) -> int:
     p.add_argument("--scenes", nargs="+", default=list(SCENES), choices=list(SCENES))
     p.add_argument("--np", type=int, default=1, help="MPI ranks of both runs")
     p.add_argument("--newton", default="on", choices=["on", "off"], help="newton_pair of both runs")
+    p.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                   help="a deck variable for both runs (the mix reads the model's, e.g. ipfC=2e-4)")
     p.add_argument("--tol", type=float, default=1e-12, help="largest position difference allowed (L0)")
     a = p.parse_args(argv)
+    extra = dict(v.split("=", 1) for v in a.var)
     worst = 0.0
     with tempfile.TemporaryDirectory() as work:
         for scene in a.scenes:
             for steps in a.steps:
-                da = run_scene(scene, a.a, steps, work, a.np, a.newton)
-                db = run_scene(scene, a.b, steps, work, a.np, a.newton)
+                da = run_scene(scene, a.a, steps, work, a.np, a.newton, extra)
+                db = run_scene(scene, a.b, steps, work, a.np, a.newton, extra)
                 c = compare(da, db, spacing_of(scene))
                 worst = max(worst, c["dx_L0"])
                 print(f"{scene:4s} {steps:5d} steps, {c['atoms']} atoms: "

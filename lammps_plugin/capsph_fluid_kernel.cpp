@@ -406,11 +406,11 @@ CAPSPH_LOOP_TARGETS void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
           szi -= wi * dvz;
           buf.fx[t] = dx * o.fpair;
           buf.fy[t] = dy * o.fpair;
-          buf.fz[t] = dz * o.fpair;
+          if (DIM == 3) buf.fz[t] = dz * o.fpair;
           buf.drho[t] = o.drho_j;
           buf.sx[t] = c.mi * o.wx * dvx;
           buf.sy[t] = c.mi * o.wx * dvy;
-          buf.sz[t] = c.mi * o.wx * dvz;
+          if (DIM == 3) buf.sz[t] = c.mi * o.wx * dvz;
         }
         add_j_parts<DIM, true>(buf, jc, n, arr);
       }
@@ -431,7 +431,7 @@ CAPSPH_LOOP_TARGETS void CapsphFluidBase::eval_fast(int ii_begin, int ii_end)
           fzi += dz * fpair;
           buf.fx[t] = dx * fpair;
           buf.fy[t] = dy * fpair;
-          buf.fz[t] = dz * fpair;
+          if (DIM == 3) buf.fz[t] = dz * fpair;
         }
         add_j_parts<DIM, false>(buf, jc, n, arr);
       }

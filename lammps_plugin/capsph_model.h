@@ -231,11 +231,10 @@ inline double delta_rate(double dhc, double rhoi, double rhoj, double Vj, double
 inline double ipf_energy_force(double r, double a, double C, double D, double h1, double h2,
                                double &fpair)
 {
-  double we1 = 0.0, g1 = 0.0, we2, g2;
-  if (C != 0.0) {
-    const double q1 = r / h1;
-    cubic_spline(q1, q1 * q1, we1, g1);
-  }
+  // both splines always (selects, no branch: the loops vectorise); with C = 0 the first adds 0
+  double we1, g1, we2, g2;
+  const double q1 = r / h1;
+  cubic_spline(q1, q1 * q1, we1, g1);
   const double q2 = r / h2;
   cubic_spline(q2, q2 * q2, we2, g2);
   // dWe/dr / r = g / h^2
