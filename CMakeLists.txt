@@ -87,25 +87,26 @@ target_compile_options(capsph PRIVATE -fno-math-errno -fno-trapping-math)
 # the instruction set the plugin is compiled for (AVX2/AVX-512 gathers for the pair chunks):
 # CAPSPH_ARCH = native (the default: this machine's CPU), an -march level such as x86-64-v3
 # (AVX2 + FMA) or x86-64-v2 (SSE4.2), or "" for the compiler's default target (a plugin to be
-# copied to any x86-64 machine; -DCAPSPH_NATIVE=OFF says the same); docs/speed-accuracy.md
-# gives the time of each
+# copied to any x86-64 machine; -DCAPSPH_NATIVE=OFF says the same, whatever CAPSPH_ARCH is);
+# docs/speed-accuracy.md gives the time of each
 option(CAPSPH_NATIVE "compile the plugin for this machine's CPU (-march=native)" ON)
+set(CAPSPH_ARCH "native" CACHE STRING "-march= of the plugin (native, x86-64-v3, x86-64-v2; empty: the compiler's default)")
 if(CAPSPH_NATIVE)
-  set(CAPSPH_ARCH "native" CACHE STRING "-march= of the plugin (native, x86-64-v3, x86-64-v2; empty: the compiler's default)")
+  set(_capsph_arch "${CAPSPH_ARCH}")
 else()
-  set(CAPSPH_ARCH "" CACHE STRING "-march= of the plugin (native, x86-64-v3, x86-64-v2; empty: the compiler's default)" FORCE)
+  set(_capsph_arch "")
 endif()
 set(_capsph_target "generic")
-if(CAPSPH_ARCH)
-  check_cxx_compiler_flag(-march=${CAPSPH_ARCH} CAPSPH_HAVE_MARCH_${CAPSPH_ARCH})
-  if(CAPSPH_HAVE_MARCH_${CAPSPH_ARCH})
-    set(_capsph_target "${CAPSPH_ARCH}")
-    target_compile_options(capsph PRIVATE -march=${CAPSPH_ARCH})
-  elseif(CAPSPH_ARCH STREQUAL "native")
+if(_capsph_arch)
+  check_cxx_compiler_flag(-march=${_capsph_arch} CAPSPH_HAVE_MARCH_${_capsph_arch})
+  if(CAPSPH_HAVE_MARCH_${_capsph_arch})
+    set(_capsph_target "${_capsph_arch}")
+    target_compile_options(capsph PRIVATE -march=${_capsph_arch})
+  elseif(_capsph_arch STREQUAL "native")
     message(WARNING "CAPSPH_ARCH=native: the compiler does not accept -march=native; the plugin is "
                     "built for the compiler's default target (slower pair loop: docs/speed-accuracy.md)")
   else()
-    message(FATAL_ERROR "CAPSPH_ARCH=${CAPSPH_ARCH}: the compiler does not accept -march=${CAPSPH_ARCH}; "
+    message(FATAL_ERROR "CAPSPH_ARCH=${_capsph_arch}: the compiler does not accept -march=${_capsph_arch}; "
                         "give another level (native, x86-64-v3, x86-64-v2) or -DCAPSPH_ARCH= for its default")
   endif()
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

@@ -55,7 +55,7 @@ def run_scene(scene: str, plugin: str, steps: int, workdir: str, nprocs: int = 1
 
 
 def spacing_of(scene: str) -> float:
-    """The lattice spacing: the deck's L0, or (the box) the smallest initial neighbour distance."""
+    """The lattice spacing: the table's L0, or the one the deck sets (``variable L0 equal ...``)."""
     L0 = SCENES[scene][2]
     if L0:
         return L0

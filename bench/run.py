@@ -34,6 +34,7 @@ from __future__ import annotations
 import argparse
 import glob
 import hashlib
+import math
 import os
 import platform
 import re
@@ -117,7 +118,7 @@ def cpu_description() -> dict:
                 key, value = key.strip(), value.strip()
                 if key == "model name":
                     model = value
-                elif key == "cpu MHz" and mhz != mhz:
+                elif key == "cpu MHz" and math.isnan(mhz):
                     mhz = float(value)
                 elif key == "flags" and not flags:
                     flags = set(value.split())

@@ -10,8 +10,8 @@
    IPF) and far pairs (IPF alone), the last two in chunks of an `omp simd` loop (gathers, the
    pair terms into a buffer) and a scalar loop that adds the j parts.  The loop is templated
    on the kernel, z or not, the IPF form (none, attraction, core), delta-SPH and the solid
-   terms, so that a term that is off costs nothing.  Steps that tally per-atom energy or a pair virial take a
-   plain loop over every pair with the same pair function. */
+   terms, so that a term that is off costs nothing.  Steps that tally per-atom energy or a
+   pair virial take a plain loop over every pair with the same pair function. */
 
 #include "capsph_fluid_base.h"
 

@@ -141,9 +141,10 @@ def tube_table(root: str, t_start: float = None, out: str = None) -> dict:
     files["fit_plot"] = table_plots.plot_fits(os.path.join(out, "tube_cosdiff_vs_ca.png"), rows, fits)
     files["cox_voinov_plot"] = table_plots.plot_cox_voinov(os.path.join(out, "tube_cox_voinov.png"), rows, cv,
                                                            st["theta_s"])
-    files.update(table_plots.plot_pooled_histograms(out, pooled_frames(runs, rows), st["theta_s"]))
+    tables = meniscus_tables(runs)
+    files.update(table_plots.plot_pooled_histograms(out, pooled_frames(tables, rows), st["theta_s"]))
     files["time_plot"] = table_plots.plot_angles_vs_time(os.path.join(out, "tube_angles_vs_time.png"),
-                                                         angle_series(runs))
+                                                         angle_series(tables))
     return files
 
 
@@ -189,35 +190,36 @@ def group_fits(rows, theta_s: float) -> list:
     return out
 
 
-def pooled_frames(runs, rows) -> dict:
+def meniscus_tables(runs) -> dict:
+    """Each run's per-frame meniscus table (``analysis/tube_meniscus.csv``), by folder name."""
+    return {os.path.basename(d): read_csv(os.path.join(d, "analysis", "tube_meniscus.csv")) for d in runs}
+
+
+def pooled_frames(tables: dict, rows) -> dict:
     """Every frame's (Ca, theta) after its run's t_start, pooled over the runs of each
-    (direction, eta*) group with at least 2 runs: {(direction, eta*): (Ca, theta, n_runs)}."""
-    by_run = {r["run"]: r for r in rows}
+    (direction, eta*) group with at least 2 runs: {(direction, eta*): (Ca, theta, n_runs)};
+    ``tables`` from :func:`meniscus_tables`."""
     groups = {}
-    for d in runs:
-        r = by_run[os.path.basename(d)]
-        groups.setdefault((r["direction"], r["etastar"]), []).append((d, r["t_start"]))
+    for r in rows:
+        groups.setdefault((r["direction"], r["etastar"]), []).append(r)
     pooled = {}
     for key, members in sorted(groups.items()):
         if len(members) < 2:
             continue
         ca, th = [], []
-        for d, ts in members:
-            m = read_csv(os.path.join(d, "analysis", "tube_meniscus.csv"))
-            keep = np.asarray(m["time"], float) >= ts
+        for r in members:
+            m = tables[r["run"]]
+            keep = np.asarray(m["time"], float) >= r["t_start"]
             ca.append(np.asarray(m["Ca"], float)[keep])
             th.append(np.asarray(m["theta_mean"], float)[keep])
         pooled[key] = (np.concatenate(ca), np.concatenate(th), len(members))
     return pooled
 
 
-def angle_series(runs) -> list:
-    """Every run's (folder name, time [s], both walls' mean angle [deg])."""
-    out = []
-    for d in runs:
-        m = read_csv(os.path.join(d, "analysis", "tube_meniscus.csv"))
-        out.append((os.path.basename(d), np.asarray(m["time"], float), np.asarray(m["theta_mean"], float)))
-    return out
+def angle_series(tables: dict) -> list:
+    """Every run's (folder name, time [s], both walls' mean angle [deg]), in folder order."""
+    return [(name, np.asarray(m["time"], float), np.asarray(m["theta_mean"], float))
+            for name, m in tables.items()]
 
 
 def summary_line(files) -> str:
