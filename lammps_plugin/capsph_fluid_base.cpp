@@ -81,7 +81,7 @@ void CapsphFluidBase::apply_solid_spec()
 
 /* ----------------------------------------------------------------------
    pair_style <style> <kernel> <h> [floor yes|no|reset] [support s] [solid types]
-       [boundary mirror|mirror/momentum|fixed|rest P_w rho_w|adami gx gy gz] [wallfloor yes|no] [delta d]
+       [boundary mirror|mirror/momentum|fixed|rest P_w rho_w|adami gx gy gz|follow tau P_dry] [wallfloor yes|no] [delta d]
        [overlap f|warn|error] [L0 value] [style keywords]
 ------------------------------------------------------------------------- */
 
@@ -96,6 +96,7 @@ void CapsphFluidBase::settings_fluid(int narg, char **arg)
   floor_mode = FLOOR_NO;
   boundary = BOUNDARY_MIRROR;
   rest_P = rest_rho = 0.0;
+  follow_tau = follow_dry = 0.0;
   adami_g[0] = adami_g[1] = adami_g[2] = 0.0;
   wall_floor = 1;
   delta = 0.0;
@@ -153,8 +154,18 @@ void CapsphFluidBase::settings_fluid(int narg, char **arg)
         boundary = BOUNDARY_ADAMI;
         for (int d = 0; d < 3; d++) adami_g[d] = utils::numeric(FLERR, arg[iarg + 2 + d], false, lmp);
         iarg += 3;
-      } else error->all(FLERR, "{}: boundary must be mirror, mirror/momentum, fixed, rest <P_w> <rho_w> or "
-                        "adami <gx> <gy> <gz>, got '{}'", ps, val);
+      } else if (strcmp(val, "follow") == 0) {
+        for (int k = 0; k < 2; k++)
+          if (iarg + 3 + k > narg || !utils::is_double(arg[iarg + 2 + k]))
+            error->all(FLERR, "{}: boundary follow needs the relaxation time tau (s) of the solids' "
+                       "pressure and the pressure P_dry (Pa) a solid returns to without liquid: "
+                       "boundary follow <tau> <P_dry>, got '{}'", ps, iarg + 3 + k > narg ? "" : arg[iarg + 2 + k]);
+        boundary = BOUNDARY_FOLLOW;
+        follow_tau = CapsphUtil::positive(FLERR, ps, "boundary follow tau", arg[iarg + 2], lmp, error);
+        follow_dry = CapsphUtil::nonneg(FLERR, ps, "boundary follow P_dry", arg[iarg + 3], lmp, error);
+        iarg += 2;
+      } else error->all(FLERR, "{}: boundary must be mirror, mirror/momentum, fixed, rest <P_w> <rho_w>, "
+                        "adami <gx> <gy> <gz> or follow <tau> <P_dry>, got '{}'", ps, val);
     } else if (strcmp(key, "delta") == 0) {
       delta = CapsphUtil::nonneg(FLERR, ps, "delta-SPH coefficient delta", val, lmp, error);
     } else if (strcmp(key, "overlap") == 0) {
@@ -297,6 +308,13 @@ void CapsphFluidBase::build_pair_table()
             q.wii = q.wij = q.wji = q.wjj = 0.0;
             q.prest = rest_wall_pfac(rest_P, rest_rho);
             q.dsi = q.dsj = 0.0;
+          }
+          if (boundary == BOUNDARY_FOLLOW) {    // the solid's relaxed P/rho^2 on both sides, no
+            q.dsi = q.dsj = 0.0;                // continuity (capsph_model.h follow_wall_pressure)
+            if (sj) q.wii = 0.0, q.wij = 1.0, q.wji = 0.0, q.wjj = 1.0;
+            else q.wii = 1.0, q.wij = 0.0, q.wji = 1.0, q.wjj = 0.0;
+            q.adami = sj ? 1.0 : -1.0;          // the wall-pressure pass reads the pair
+            q.follow = 1.0;
           }
           if (boundary == BOUNDARY_ADAMI) {    // each side its own P/rho^2 (the solid's from the
             q.dsi = q.dsj = 1.0;               // wall-pressure pass); the solid in the continuity once:

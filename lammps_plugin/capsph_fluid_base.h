@@ -29,7 +29,10 @@ struct CapsphPairCoeff {
   double wii, wij, wji, wjj;   // pressure terms seen by the pair (boundary mirror / fixed):
   double pmin;                 //   Pi' = max(wii Pi + wij Pj + prest, pmin), Pj' likewise
   double prest;                // boundary rest: the wall's fixed P/rho^2 on both sides (else 0)
-  double adami;                // boundary adami: +1 i liquid and j solid, -1 the reverse, 0 none
+  double adami;                // boundary adami or follow (the wall-pressure pass): +1 i liquid and
+                               //   j solid, -1 the reverse, 0 none
+  double follow;               // boundary follow, a liquid-solid pair: 1 (the rest wall's potential at
+                               //   the solid's current P/rho^2 goes into the pair energy), else 0
   double xsph;                 // 1 for liquid-liquid pairs (Eq. 3.20), else 0
   double dhc;                  // delta h cbar_ij for liquid-liquid pairs (delta-SPH), else 0
   double dsi, dsj;             // shares of j in i's and of i in j's continuity (2: the mirror's solid)
@@ -91,9 +94,11 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   // rest: the liquid's rest pressure on both sides of the pair and the solid outside the
   // liquid's continuity (a pair potential: capsph_model.h rest_wall_energy); adami: the solid
   // carries its liquid neighbours' Shepard-averaged pressure (Adami, Hu & Adams 2012) and counts
-  // once in the liquid's continuity (capsph_model.h adami_wall_pressure)
+  // once in the liquid's continuity (capsph_model.h adami_wall_pressure); follow: the rest wall
+  // whose pressure, the solid's own density, relaxes over tau towards its liquid neighbours'
+  // averaged pressure (capsph_model.h follow_wall_pressure)
   enum { BOUNDARY_MIRROR = 0, BOUNDARY_FIXED = 1, BOUNDARY_MIRROR_MOMENTUM = 2, BOUNDARY_REST = 3,
-         BOUNDARY_ADAMI = 4 };
+         BOUNDARY_ADAMI = 4, BOUNDARY_FOLLOW = 5 };
 
  protected:
   std::string cmd_ps, cmd_pc;    // "pair_style sph/tait", "pair_coeff (sph/tait)"
@@ -108,6 +113,8 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   double delta;                  // delta-SPH coefficient (0: off)
   double rest_P, rest_rho;       // boundary rest: the wall's pressure and density
   double adami_g[3];             // boundary adami: the body acceleration of its hydrostatic term
+  double follow_tau;             // boundary follow: the relaxation time of the solids' pressure (s)
+  double follow_dry;             // boundary follow: the pressure a solid relaxes to without liquid (Pa)
   double overlap_frac;           // setup check: pairs closer than this x L0
   int overlap_warn;              // 1: a warning instead of an error
   double L0_user;                // the spacing, if given (else (m/rho0)^(1/d) per type)
@@ -168,6 +175,7 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   void ivf_weight_pass();
   template <class K> void adami_pass();
   void adami_wall_pressures();
+  void follow_wall_update(int i, const double *acc);
 };
 
 }    // namespace LAMMPS_NS

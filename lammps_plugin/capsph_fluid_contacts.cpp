@@ -1,7 +1,8 @@
 /* capsph: the passes before the force loop (capsph_fluid_kernel.cpp) of the fused fluid, over
    the sorted list (capsph_fluid_list.cpp): the smooth IVF's contact weights (MODEL.md Eq. 3.30
-   with the smooth weight, docs/pair_sph_ivf.md) and the Adami wall's pressures (boundary adami,
-   capsph_model.h adami_wall_pressure). */
+   with the smooth weight, docs/pair_sph_ivf.md) and the solids' pressures of the Adami wall
+   (boundary adami, capsph_model.h adami_wall_pressure) and of the following wall (boundary
+   follow, capsph_model.h follow_wall_pressure). */
 
 #include "capsph_fluid_base.h"
 
@@ -12,7 +13,9 @@
 #include "comm.h"
 #include "domain.h"
 #include "force.h"
+#include "error.h"
 #include "neigh_list.h"
+#include "update.h"
 
 #include <cmath>
 
@@ -115,6 +118,10 @@ void CapsphFluidBase::adami_wall_pressures()
   for (int i = 0; i < atom->nlocal; i++) {
     if (!solid[type[i]]) continue;
     const double *acc = adami_acc[i];
+    if (boundary == BOUNDARY_FOLLOW) {
+      follow_wall_update(i, acc);
+      continue;
+    }
     if (acc[2] <= 0.0) {
       pfac[i] = 0.0;    // no liquid neighbour: no pressure
       continue;
@@ -125,4 +132,26 @@ void CapsphFluidBase::adami_wall_pressures()
   }
   CapsphAPI::forward_comm_pair(this, comm);
   comm_stage = 0;
+}
+
+/* boundary follow: solid i's pressure (its density through Eq. 3.16) relaxed one step towards its
+   liquid neighbours' Shepard average, or towards P_dry without a liquid neighbour
+   (capsph_model.h follow_wall_pressure); not in the set-up force call of a run (no time passes
+   there); then its P/rho^2, which the pair uses on both sides */
+void CapsphFluidBase::follow_wall_update(int i, const double *acc)
+{
+  double *rho = atom->rho;
+  const int t = atom->type[i];
+  if (table.t(t_typeset)[t] == 0.0) return;    // no EOS (a skin): no wall pressure
+  if (!(rho[i] > 0.0))
+    error->one(FLERR, "{} boundary follow: solid atom {} has density {}: the solids' density is the "
+               "wall's pressure state; set it to the liquid's rest density first (set group <solids> "
+               "sph/rho <rho_eq>)", cmd_ps, atom->tag[i], rho[i]);
+  if (update->setupflag) return;    // pfac[i] is already P(rho_i)/rho_i^2
+  const double rho0 = table.t(t_rho0)[t], B = tait_B(table.t(t_c)[t], rho0);
+  const double P = tait_pressure(rho[i], rho0, B, floor_mode);
+  const double Pbar = acc[2] > 0.0 ? acc[0] / acc[2] : follow_dry;
+  const double Pnew = follow_wall_pressure(P, Pbar, update->dt / follow_tau);
+  rho[i] = tait_density(Pnew, rho0, B);
+  pfac[i] = tait_pfac(rho[i], rho0, B, floor_mode);
 }

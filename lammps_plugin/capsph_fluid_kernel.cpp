@@ -108,6 +108,7 @@ inline void fluid_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom &a
   // IPF (IPF = 0 none, 1 attraction alone, 2 with the core): zero beyond 2 h2
   // (2 max(h1, h2) with the core) by the spline itself
   o.evdwl = ENERGY && c.prest != 0.0 ? rest_wall_energy(c.mi, c.mj, c.prest, W) : 0.0;
+  if (ENERGY && c.follow != 0.0) o.evdwl = rest_wall_energy(c.mi, c.mj, pi_, W);    // pi_ = pj_ = the solid's
   if (IPF == 2) {
     double fi;
     const double e = ipf_energy_force(r, c.alpha_ipf, k.C, k.D, k.h1, k.h2, fi);
@@ -479,15 +480,17 @@ template <class K, int IPF> double CapsphFluidBase::energy_pass()
           esum += (j < nlocal ? 1.0 : eghost) * e;
         }
       }
-      if (c.prest != 0.0) {    // the rest-pressure wall's potential, within the SPH support
-        for (int q = sg[1]; q < sg[3]; q++) {
+      if (c.prest != 0.0 || c.follow != 0.0) {    // the rest or following wall's potential,
+        for (int q = sg[1]; q < sg[3]; q++) {      // within the SPH support
           const int j = jsorted[q];
           const double dx = xi - xx[3 * j], dy = yi - xx[3 * j + 1], dz = zi - xx[3 * j + 2];
           const double rsq = dx * dx + dy * dy + dz * dz;
           if (rsq >= c.cut_sph_sq) continue;
           double wf, wg;
           K::eval(sqrt(rsq) * k.ih, rsq * k.ihsq, wf, wg);
-          esum += (j < nlocal ? 1.0 : eghost) * rest_wall_energy(c.mi, c.mj, c.prest, k.norm * wf);
+          // follow: the solid's P/rho^2, floored as the pair's force floors it
+          const double pw = c.follow != 0.0 ? std::max(c.adami > 0.0 ? pfac[j] : pfac[i], c.pmin) : c.prest;
+          esum += (j < nlocal ? 1.0 : eghost) * rest_wall_energy(c.mi, c.mj, pw, k.norm * wf);
         }
       }
       if (c.wall_pre == 0.0 && c.core_a == 0.0) continue;

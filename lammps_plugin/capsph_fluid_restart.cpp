@@ -26,6 +26,8 @@ void CapsphFluidBase::write_restart_settings(FILE *fp)
   CapsphUtil::write_values(fp, ints, 5);
   CapsphUtil::write_values(fp, dbl, 7);
   if (boundary == BOUNDARY_ADAMI) CapsphUtil::write_values(fp, adami_g, 3);
+  const double follow[2] = {follow_tau, follow_dry};
+  if (boundary == BOUNDARY_FOLLOW) CapsphUtil::write_values(fp, follow, 2);
   const int n = atom->ntypes;
   fwrite(&n, sizeof(int), 1, fp);
   for (int i = 1; i <= n; i++) {
@@ -55,6 +57,12 @@ void CapsphFluidBase::read_restart_settings(FILE *fp)
   rest_P = dbl[5];
   rest_rho = dbl[6];
   if (boundary == BOUNDARY_ADAMI) CapsphUtil::read_values(fp, adami_g, 3, me, world, error);
+  if (boundary == BOUNDARY_FOLLOW) {
+    double follow[2];
+    CapsphUtil::read_values(fp, follow, 2, me, world, error);
+    follow_tau = follow[0];
+    follow_dry = follow[1];
+  }
   int n = 0;
   CapsphUtil::read_values(fp, &n, 1, me, world, error);
   std::vector<int> flags(n + 1, 0);

@@ -200,6 +200,22 @@ inline double adami_wall_pressure(double sum_pw, double sum_grw, double sum_w)
 {
   return sum_w > 0.0 ? (sum_pw + sum_grw) / sum_w : 0.0;
 }
+/* The following wall (boundary follow; docs/calibration.md "A wall that follows slowly"): the
+   rest-pressure wall (rest_wall_pfac: the solid's P/rho^2 on both sides of the pair, the solid
+   outside the liquid's continuity), whose pressure P_w is a state of each solid particle (its
+   density, through Eq. 3.16) that relaxes towards the Shepard average of its liquid neighbours'
+   pressures, Pbar = sum_f P_f W_wf / sum_f W_wf, over the time tau:
+     dP_w/dt = (Pbar - P_w) / tau,   one step: P_w += min(dt / tau, 1) (Pbar - P_w),
+   and towards P_dry (the rest wall's P_w) where no liquid is in the support, so that a solid
+   the liquid has left forgets it (held, its lowered pressure made the dry solid more wetting
+   than a fresh one and a frictionless bridge slid sideways onto it, growing: docs/calibration.md).
+   Started at P_dry, tau -> infinity is the rest wall; tau -> 0 is a
+   pressure-following wall without the solid in the continuity, which is unstable (a particle
+   that comes to the wall expands, and its solids would push less at once). */
+inline double follow_wall_pressure(double P_w, double Pbar, double dt_over_tau)
+{
+  return P_w + (dt_over_tau < 1.0 ? dt_over_tau : 1.0) * (Pbar - P_w);
+}
 // Eq. 3.16 inverted, rho = rho0 (P/B + 1)^(1/7), its argument kept above 0.01 (P > -0.99 B)
 inline double tait_density(double P, double rho0, double B)
 {

@@ -28,13 +28,15 @@ from .calibrate import TABLES, WALLS, interpolate, read_table
 CURRENT_WALL_TABLE, OLD_WALL_TABLE = "theta_vs_alpha2.csv", "theta_vs_alpha2_oldwall.csv"
 
 
-def wall_table(meta: dict) -> str:
+def wall_table(meta: dict):
     """The sessile calibration table of a run's liquid-solid wall (calibrate.WALLS): the
-    rest-pressure wall's at the run's spacing (its tables are at 2.5e-5 and 5e-5 m), else
-    the mirror's (CURRENT_WALL_TABLE)."""
-    if meta.get("wallbc") == "rest":
+    rest-pressure wall's at the run's spacing (its tables are at 2.5e-5 and 5e-5 m), the
+    mirror's (CURRENT_WALL_TABLE) for the mirror, None for a wall with no calibration (adami,
+    follow: their angles are then NaN, not the mirror's)."""
+    wall = meta.get("wallbc") or "mirror"
+    if wall == "rest":
         return WALLS["rest_5e5" if float(meta.get("L0", 0.0)) > 3.75e-5 else "rest"]["table"]
-    return CURRENT_WALL_TABLE
+    return CURRENT_WALL_TABLE if wall.startswith("mirror") else None
 
 
 def angle_of(alpha2: float, table: str = CURRENT_WALL_TABLE) -> float:
@@ -42,6 +44,8 @@ def angle_of(alpha2: float, table: str = CURRENT_WALL_TABLE) -> float:
     table of docs/data/calibration/ (default: today's wall, docs/calibration.md), linearly
     inter- and extrapolated as ``python -m pylib calibrate --extrapolate`` does; NaN without the
     table or the value."""
+    if table is None:
+        return float("nan")
     try:
         t = read_table(os.path.join(TABLES, table))
         ok = [i for i, th in enumerate(t["theta"]) if th == th]    # the runs that gave an angle
@@ -126,7 +130,12 @@ def plot_rupture_map(path: str, rows) -> str:
     for k, g in enumerate(groups):
         sel = sorted((r for r in rows if (r["alpha2top"], r["alpha2bot"]) == g), key=lambda r: r["U"])
         th = sel[0]["theta_top"]
-        label = (f"theta_s = {th:.0f} deg" if g[0] == g[1] else f"alpha2 {g[0]:g} / {g[1]:g} J")
+        # the calibrated angle where the wall has a calibration, else the alpha2
+        known = th is not None and th == th
+        if g[0] == g[1]:
+            label = f"theta_s = {th:.0f} deg" if known else f"alpha2 {g[0]} J"
+        else:
+            label = f"alpha2 {g[0]} / {g[1]} J"
         U = [r["U"] * 100 for r in sel]
         gap = [(r["rupture_gap"] if r["rupture_gap"] is not None else r["final_gap"]) * 1e3 for r in sel]
         ax.plot(U, gap, "-", color=f"C{k}", lw=0.8)

@@ -9,7 +9,9 @@ outputs 0 (E falls by 9.6e-6 J/m); mirror/momentum, rises summing to 1.2e-4 J/m,
 energy 1500x larger at the end.  `boundary adami` (the solid's pressure averaged from its liquid
 neighbours) is not a pair potential: its total energy falls by 2.1e-5 J/m and recovers 9.1e-6
 of it, while the liquid comes to rest (kinetic energy 2.1e-10 J/m at the end, the mirror's
-2.0e-8)."""
+2.0e-8).  `boundary follow` (the rest wall whose pressure relaxes to its neighbours' average)
+counts the rest wall's potential at the current wall pressure: its energy falls by 1.07e-4 J/m
+with no rise."""
 import os
 
 import numpy as np
@@ -27,7 +29,7 @@ def energy_series(boundary):
 
 @pytest.fixture(scope="module")
 def runs():
-    return {b: energy_series(b) for b in ("mirror", "mirror/momentum", "rest", "adami")}
+    return {b: energy_series(b) for b in ("mirror", "mirror/momentum", "rest", "adami", "follow")}
 
 
 def test_mirror_boundary_only_dissipates(runs):
@@ -67,3 +69,16 @@ def test_adami_wall_brings_the_liquid_to_rest(runs):
     assert ke[-1] < 0.1 * ke_mirror[-1], (ke[-1], ke_mirror[-1])
     assert ke[-1] < 1e-3 * ke.max(), (ke[-1], ke.max())
     assert e[-1] < e[0], (e[0], e[-1])
+
+
+def test_following_wall_only_dissipates_here(runs):
+    """boundary follow is the rest wall's potential with P_w relaxing (over tau = 2 ms) to its
+    liquid neighbours' average, in the pair energy at the current P_w.  Not a conserved energy:
+    a moving P_w changes U by dU/dP_w dP_w/dt, which a rising P_w could add; in this column the
+    wall's pressures fall (the liquid's next to the solid is below the rest pressure) and the
+    total energy only falls (measured: by 1.07e-4 J/m over 2 ms, the rest wall's 4.3e-5, no rise)."""
+    e, ke = runs["follow"]
+    rises = np.clip(np.diff(e), 0, None).sum()
+    drop = e[0] - e[-1]
+    assert drop > 0
+    assert rises < 0.01 * drop, (rises, drop)

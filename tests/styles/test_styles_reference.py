@@ -21,8 +21,17 @@ ALL = ["2 2 none", "2 3 none", "3 3 none"]
 # sph/tait keywords of the named variants (tait_<kernel>_<floor>_<variant>)
 REST = (1500.0, 1010.0)     # boundary rest: the wall's pressure (Pa) and density
 ADAMI_G = (300.0, -2000.0, 0.0)    # boundary adami: a body acceleration large enough to be seen
+FOLLOW_RHO = {2: 1012.0, 3: 1006.0}    # boundary follow: the solids' densities, their wall pressures' state
 TAIT_EXTRA = {"delta": "delta 0.1", "momentum": "boundary mirror/momentum", "fixed": "boundary fixed",
-              "rest": f"boundary rest {REST[0]} {REST[1]}", "adami": "boundary adami %g %g %g" % ADAMI_G}
+              "rest": f"boundary rest {REST[0]} {REST[1]}", "adami": "boundary adami %g %g %g" % ADAMI_G,
+              "follow": "boundary follow 1e-3 2000.0"}
+# lines after the coefficients of the named variants (the follow wall's state, set on the solids)
+TAIT_SET = {"follow": [f"set type {t} sph/rho {r}" for t, r in FOLLOW_RHO.items()]}
+
+
+def set_lines(name):
+    """The lines a style set needs after its coefficients (the follow wall's solid densities)."""
+    return TAIT_SET.get("_".join(name.split("_")[3:]), []) if name.startswith("tait") else []
 
 
 def styles_text(name):
@@ -66,10 +75,20 @@ def reference(name, x, v, rho, types):
         coeff = {(1, 1): (RHO0, C, ALPHA, BETA), (1, 2): (RHO0, C, 0.2, 0.0), (1, 3): (RHO0, C, 0.0, 0.0)}
         kw = {"delta": dict(delta=0.1), "momentum": dict(boundary="mirror/momentum"),
               "fixed": dict(boundary="fixed"), "rest": dict(boundary="rest", rest=REST),
-              "adami": dict(boundary="adami", adami=np.array(ADAMI_G[:2]))}.get("_".join(extra), {})
+              "adami": dict(boundary="adami", adami=np.array(ADAMI_G[:2])),
+              "follow": dict(boundary="follow")}.get("_".join(extra), {})
+        if "follow" in extra:    # the state the deck's set lines give the solids
+            rho = rho.copy()
+            for t, r in FOLLOW_RHO.items():
+                rho[types == t] = r
         f, drho, vir = ref.tait(x, v, rho, types, config.M, box, kernel, H, coeff, solid=(2, 3),
                                 floor=(floor == "yes"), **kw)
         e = ref.rest_wall_energy(x, types, config.M, box, kernel, H, REST, (2, 3)) if "rest" in extra else 0.0
+        if "follow" in extra:    # the rest wall's potential at each solid's P_w (the floor: P_w >= 0)
+            B = C * C * RHO0 / 7.0
+            rs = np.maximum(rho, RHO0) if floor == "yes" else rho
+            pf = np.maximum(B * ((rs / RHO0) ** 7 - 1.0), 0.0) / rho ** 2
+            e = ref.rest_wall_energy(x, types, config.M, box, kernel, H, None, (2, 3), pfac_solid=pf)
         return f, drho, e, vir
     if name.startswith("ipf"):
         Cc = 0.0 if name == "ipf_C0" else 0.1
@@ -106,7 +125,8 @@ def run_style(d, data, name, newton="on", nprocs=1, stage="direct"):
     out = d / f"{name}_{newton}_{nprocs}_{stage}"
     out.mkdir(exist_ok=True)
     styles = out / "styles.lmp"
-    styles.write_text(f"pair_style {ps}\n" + "".join(f"pair_coeff {c}\n" for c in pc))
+    styles.write_text(f"pair_style {ps}\n" + "".join(f"pair_coeff {c}\n" for c in pc) +
+                      "".join(f"{line}\n" for line in set_lines(name)))
     # write_data ... pair ij stores the coefficients of a single style: after
     # read_data only the pair_style (given before read_data) is needed again
     restyles = out / "restyles.lmp"
@@ -124,7 +144,7 @@ def run_style(d, data, name, newton="on", nprocs=1, stage="direct"):
 STYLE_NAMES = ["tait_wendland2_no", "tait_gaussian_no", "tait_cubic_yes", "tait_wendland2_yes",
                "tait_wendland2_yes_delta", "tait_wendland2_no_momentum", "tait_wendland2_yes_fixed",
                "tait_wendland2_yes_rest", "tait_cubic_no_rest", "tait_wendland2_yes_adami", "tait_cubic_no_adami",
-               "ipf_C0", "ipf_core", "wall", "core", "ivf", "ivf_smooth"]
+               "tait_wendland2_yes_follow", "tait_cubic_no_follow", "ipf_C0", "ipf_core", "wall", "core", "ivf", "ivf_smooth"]
 
 
 @pytest.mark.parametrize("name", STYLE_NAMES)
@@ -147,7 +167,7 @@ def test_style_matches_equations(configuration, name, newton, nprocs):
 
 
 @pytest.mark.parametrize("name", ["tait_wendland2_yes", "tait_wendland2_yes_delta", "tait_wendland2_yes_rest",
-                                  "tait_wendland2_yes_adami",
+                                  "tait_wendland2_yes_adami", "tait_wendland2_yes_follow",
                                   "ipf_core", "wall", "core", "ivf"])
 @pytest.mark.parametrize("stage", ["restart", "data"])
 def test_style_survives_restart_and_data_file(configuration, name, stage):

@@ -73,7 +73,9 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
     both sides of a liquid-solid pair and the solid outside the liquid's continuity; "adami":
     adami = g, each solid's pressure the Shepard average of its liquid neighbours' pressures plus
     g . sum rho_f r_wf W / sum W (Adami, Hu & Adams 2012), its density from the inverted Tait
-    EOS, the solid in the liquid's continuity once.  delta:
+    EOS, the solid in the liquid's continuity once; "follow": the solid's own P/rho^2 (from its
+    density, the wall's state) on both sides of a liquid-solid pair and the solid outside the
+    liquid's continuity (a set-up force call: no relaxation of the state).  delta:
     Molteni-Colagrossi density diffusion between liquid particles."""
     n = len(x)
     f = np.zeros((n, 3))
@@ -122,6 +124,8 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
                     pa = pb
             elif boundary == "rest":
                 pa = pb = rest[0] / rest[1] ** 2
+            elif boundary == "follow":
+                pa = pb = pa if sa else pb
             if wall_floor:          # walls push, never pull (Hughes & Graham 2010)
                 pa, pb = max(pa, 0.0), max(pb, 0.0)
         dv = v[a] - v[b]
@@ -137,7 +141,7 @@ def tait(x, v, rho, types, mass, box, kind, h, coeff, solid=(), floor=False, dim
         f[b] -= fpair * d[p]
         share_a = 2.0 if (boundary == "mirror" and sb and not sa) else 1.0    # adami: 1
         share_b = 2.0 if (boundary == "mirror" and sa and not sb) else 1.0
-        if boundary == "rest" and sa != sb:
+        if boundary in ("rest", "follow") and sa != sb:
             share_a = share_b = 0.0
         drho[a] += share_a * mb * vdotr * fw
         drho[b] += share_b * ma * vdotr * fw
@@ -177,16 +181,21 @@ def adami_pressures(i, j, d, r, rho, types, coeff, solid, kind, h, sig, g, floor
     return out
 
 
-def rest_wall_energy(x, types, mass, box, kind, h, rest, solid, dim=2):
+def rest_wall_energy(x, types, mass, box, kind, h, rest, solid, dim=2, pfac_solid=None):
     """The potential of the rest-pressure wall: sum over liquid-solid pairs of
-    2 m_i m_j (P_w / rho_w^2) W_ij."""
+    2 m_i m_j (P_w / rho_w^2) W_ij; with pfac_solid (an array over the particles), the
+    following wall's, each pair with its solid's own P_w / rho_w^2."""
     i, j, d = pairs(x, box)
     r = np.linalg.norm(d, axis=1)
     f, _ = kernel_f_df(kind, r / h)
     W = np.where(r < SUPPORT[kind] * h, SIGMA[(kind, dim)] / h ** dim * f, 0.0)
     cross = np.array([(types[a] in solid) != (types[b] in solid) for a, b in zip(i, j)])
     m = np.array([mass[types[a]] * mass[types[b]] for a, b in zip(i, j)])
-    return float(np.sum((2.0 * m * rest[0] / rest[1] ** 2 * W)[cross]))
+    if pfac_solid is None:
+        pw = rest[0] / rest[1] ** 2
+    else:
+        pw = np.array([pfac_solid[a] if types[a] in solid else pfac_solid[b] for a, b in zip(i, j)])
+    return float(np.sum((2.0 * m * pw * W)[cross]))
 
 
 def ipf(x, types, box, h, alpha, C=0.0, D=6e-4, h1=0.5, h2=1.5):

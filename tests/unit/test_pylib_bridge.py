@@ -272,5 +272,9 @@ def test_the_bridge_table_reads_each_wall_s_own_calibration():
     assert bt.wall_table({"wallbc": "rest", "L0": 2.5e-5}) == "theta_vs_alpha2_rest.csv"
     assert bt.wall_table({"wallbc": "mirror", "L0": 5e-5}) == bt.CURRENT_WALL_TABLE
     assert bt.wall_table({}) == bt.CURRENT_WALL_TABLE
+    # walls without a calibration get no angle, not the mirror's
+    for wall in ("follow", "adami"):
+        assert bt.wall_table({"wallbc": wall, "L0": 5e-5}) is None
+        assert np.isnan(bt.angle_of(3.77e-4, bt.wall_table({"wallbc": wall})))
     # the alpha2 the rest-wall sweeps use for 60 deg (calibrate --theta 60 --wall rest_5e5)
     assert bt.angle_of(5.306e-4, bt.wall_table({"wallbc": "rest", "L0": 5e-5})) == pytest.approx(60.0, abs=0.1)
