@@ -81,7 +81,7 @@ void CapsphFluidBase::apply_solid_spec()
 
 /* ----------------------------------------------------------------------
    pair_style <style> <kernel> <h> [floor yes|no|reset] [support s] [solid types]
-       [boundary mirror|mirror/momentum|fixed|rest P_w rho_w|adami gx gy gz|follow tau P_dry] [wallfloor yes|no] [delta d]
+       [boundary mirror|mirror/momentum|fixed|rest P_w rho_w|adami gx gy gz|follow[/type] tau P_dry] [wallfloor yes|no] [delta d]
        [overlap f|warn|error] [L0 value] [style keywords]
 ------------------------------------------------------------------------- */
 
@@ -154,18 +154,20 @@ void CapsphFluidBase::settings_fluid(int narg, char **arg)
         boundary = BOUNDARY_ADAMI;
         for (int d = 0; d < 3; d++) adami_g[d] = utils::numeric(FLERR, arg[iarg + 2 + d], false, lmp);
         iarg += 3;
-      } else if (strcmp(val, "follow") == 0) {
+      } else if (strcmp(val, "follow") == 0 || strcmp(val, "follow/type") == 0) {
         for (int k = 0; k < 2; k++)
           if (iarg + 3 + k > narg || !utils::is_double(arg[iarg + 2 + k]))
-            error->all(FLERR, "{}: boundary follow needs the relaxation time tau (s) of the solids' "
+            error->all(FLERR, "{}: boundary {} needs the relaxation time tau (s) of the solids' "
                        "pressure and the pressure P_dry (Pa) a solid returns to without liquid: "
-                       "boundary follow <tau> <P_dry>, got '{}'", ps, iarg + 3 + k > narg ? "" : arg[iarg + 2 + k]);
-        boundary = BOUNDARY_FOLLOW;
+                       "boundary {} <tau> <P_dry>, got '{}'", ps, val, val,
+                       iarg + 3 + k > narg ? "" : arg[iarg + 2 + k]);
+        boundary = strcmp(val, "follow") == 0 ? BOUNDARY_FOLLOW : BOUNDARY_FOLLOW_TYPE;
         follow_tau = CapsphUtil::positive(FLERR, ps, "boundary follow tau", arg[iarg + 2], lmp, error);
         follow_dry = CapsphUtil::nonneg(FLERR, ps, "boundary follow P_dry", arg[iarg + 3], lmp, error);
         iarg += 2;
       } else error->all(FLERR, "{}: boundary must be mirror, mirror/momentum, fixed, rest <P_w> <rho_w>, "
-                        "adami <gx> <gy> <gz> or follow <tau> <P_dry>, got '{}'", ps, val);
+                        "adami <gx> <gy> <gz>, follow <tau> <P_dry> or follow/type <tau> <P_dry>, got '{}'",
+                        ps, val);
     } else if (strcmp(key, "delta") == 0) {
       delta = CapsphUtil::nonneg(FLERR, ps, "delta-SPH coefficient delta", val, lmp, error);
     } else if (strcmp(key, "overlap") == 0) {
@@ -309,7 +311,7 @@ void CapsphFluidBase::build_pair_table()
             q.prest = rest_wall_pfac(rest_P, rest_rho);
             q.dsi = q.dsj = 0.0;
           }
-          if (boundary == BOUNDARY_FOLLOW) {    // the solid's relaxed P/rho^2 on both sides, no
+          if (follows()) {                      // the solid's relaxed P/rho^2 on both sides, no
             q.dsi = q.dsj = 0.0;                // continuity (capsph_model.h follow_wall_pressure)
             if (sj) q.wii = 0.0, q.wij = 1.0, q.wji = 0.0, q.wjj = 1.0;
             else q.wii = 1.0, q.wij = 0.0, q.wji = 1.0, q.wjj = 0.0;

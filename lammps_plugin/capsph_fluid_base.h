@@ -96,9 +96,11 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   // carries its liquid neighbours' Shepard-averaged pressure (Adami, Hu & Adams 2012) and counts
   // once in the liquid's continuity (capsph_model.h adami_wall_pressure); follow: the rest wall
   // whose pressure, the solid's own density, relaxes over tau towards its liquid neighbours'
-  // averaged pressure (capsph_model.h follow_wall_pressure)
+  // averaged pressure (capsph_model.h follow_wall_pressure); follow/type: the same with one
+  // pressure per solid type, relaxed towards the average over all its liquid-solid pairs
   enum { BOUNDARY_MIRROR = 0, BOUNDARY_FIXED = 1, BOUNDARY_MIRROR_MOMENTUM = 2, BOUNDARY_REST = 3,
-         BOUNDARY_ADAMI = 4, BOUNDARY_FOLLOW = 5 };
+         BOUNDARY_ADAMI = 4, BOUNDARY_FOLLOW = 5, BOUNDARY_FOLLOW_TYPE = 6 };
+  bool follows() const { return boundary == BOUNDARY_FOLLOW || boundary == BOUNDARY_FOLLOW_TYPE; }
 
  protected:
   std::string cmd_ps, cmd_pc;    // "pair_style sph/tait", "pair_coeff (sph/tait)"
@@ -176,6 +178,7 @@ class CapsphFluidBase : public Pair, public CapsphFluid {
   template <class K> void adami_pass();
   void adami_wall_pressures();
   void follow_wall_update(int i, const double *acc);
+  void follow_type_sums(std::vector<double> &sums);
 };
 
 }    // namespace LAMMPS_NS

@@ -18,6 +18,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace CapsphModel;
@@ -115,11 +116,18 @@ void CapsphFluidBase::adami_wall_pressures()
   comm_stage = 2;
   if (force->newton_pair) CapsphAPI::reverse_comm_pair(this, comm);
   const int *type = atom->type;
+  std::vector<double> type_sums;    // follow/type: per type, sum P_f W and sum W over every rank
+  if (boundary == BOUNDARY_FOLLOW_TYPE) follow_type_sums(type_sums);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!solid[type[i]]) continue;
     const double *acc = adami_acc[i];
     if (boundary == BOUNDARY_FOLLOW) {
       follow_wall_update(i, acc);
+      continue;
+    }
+    if (boundary == BOUNDARY_FOLLOW_TYPE) {    // every solid of a type relaxes alike (one state)
+      const double acc_t[3] = {type_sums[2 * type[i]], 0.0, type_sums[2 * type[i] + 1]};
+      follow_wall_update(i, acc_t);
       continue;
     }
     if (acc[2] <= 0.0) {
@@ -132,6 +140,22 @@ void CapsphFluidBase::adami_wall_pressures()
   }
   CapsphAPI::forward_comm_pair(this, comm);
   comm_stage = 0;
+}
+
+/* boundary follow/type: the sums of every local solid's Shepard sums per type, over the ranks
+   ([2t] sum P_f W, [2t + 1] sum W) */
+void CapsphFluidBase::follow_type_sums(std::vector<double> &sums)
+{
+  const int n1 = atom->ntypes + 1;
+  std::vector<double> mine(2 * n1, 0.0);
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!solid[type[i]]) continue;
+    mine[2 * type[i]] += adami_acc[i][0];
+    mine[2 * type[i] + 1] += adami_acc[i][2];
+  }
+  sums.assign(2 * n1, 0.0);
+  MPI_Allreduce(mine.data(), sums.data(), 2 * n1, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* boundary follow: solid i's pressure (its density through Eq. 3.16) relaxed one step towards its

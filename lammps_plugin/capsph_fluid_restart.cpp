@@ -27,7 +27,7 @@ void CapsphFluidBase::write_restart_settings(FILE *fp)
   CapsphUtil::write_values(fp, dbl, 7);
   if (boundary == BOUNDARY_ADAMI) CapsphUtil::write_values(fp, adami_g, 3);
   const double follow[2] = {follow_tau, follow_dry};
-  if (boundary == BOUNDARY_FOLLOW) CapsphUtil::write_values(fp, follow, 2);
+  if (follows()) CapsphUtil::write_values(fp, follow, 2);
   const int n = atom->ntypes;
   fwrite(&n, sizeof(int), 1, fp);
   for (int i = 1; i <= n; i++) {
@@ -57,7 +57,7 @@ void CapsphFluidBase::read_restart_settings(FILE *fp)
   rest_P = dbl[5];
   rest_rho = dbl[6];
   if (boundary == BOUNDARY_ADAMI) CapsphUtil::read_values(fp, adami_g, 3, me, world, error);
-  if (boundary == BOUNDARY_FOLLOW) {
+  if (follows()) {
     double follow[2];
     CapsphUtil::read_values(fp, follow, 2, me, world, error);
     follow_tau = follow[0];

@@ -124,7 +124,7 @@ SCHEMA = {
     "wallcore": nonnegative(), "wallcoreh": positive("h_c / L0"), "walltau": positive("a time (s)"),
     "walldry": Number(-1.0, what="a pressure (Pa), -1: the rest pressure"),
     "skinz": Number(-0.5, 0.5, what="the skins' z / L0"),
-    "wallsph": Word(("yes", "no")), "wallskin": Word(("yes", "no")), "wallbc": Word(("mirror", "rest", "adami", "follow")),
+    "wallsph": Word(("yes", "no")), "wallskin": Word(("yes", "no")), "wallbc": Word(("mirror", "rest", "adami", "follow", "follow_type")),
     "etastar": nonnegative("a viscosity (Pa s)"), "Ls": Number(-1.0, what="a slip length (m), -1: none"),
     "zeta": nonnegative("a friction (Pa s)"),
     "eta": Number(0.0, lo_open=True, nullable=True, what="a viscosity (Pa s)"),

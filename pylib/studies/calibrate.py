@@ -47,6 +47,11 @@ WALLS = {
     # the same wall at L0 = 5e-5 m (a 0.6 mm disc, 40 ms: docs/calibration.md "Wetting")
     "rest_5e5": {"table": "theta_vs_alpha2_rest_5e5.csv", "sweep": "cal_theta_rest_5e5",
                  "vars": "-var wallbc rest -var wallcore 1 -var wallcoreh 0.5 -var L0 5e-5"},
+    # the following wall with one pressure per solid type at L0 = 5e-5 m (a 0.6 mm disc, 120 ms,
+    # the angle from 90 ms: docs/calibration.md "A wall that follows slowly")
+    "follow_type_5e5": {"table": "theta_vs_alpha2_follow_type_5e5.csv", "sweep": "cal_theta_follow_type_5e5_long",
+                        "vars": "-var wallbc follow_type -var walltau 2e-3 -var wallcore 1 -var wallcoreh 0.5 "
+                                "-var L0 5e-5"},
 }
 
 

@@ -29,7 +29,7 @@ def energy_series(boundary):
 
 @pytest.fixture(scope="module")
 def runs():
-    return {b: energy_series(b) for b in ("mirror", "mirror/momentum", "rest", "adami", "follow")}
+    return {b: energy_series(b) for b in ("mirror", "mirror/momentum", "rest", "adami", "follow", "follow/type")}
 
 
 def test_mirror_boundary_only_dissipates(runs):
@@ -71,13 +71,15 @@ def test_adami_wall_brings_the_liquid_to_rest(runs):
     assert e[-1] < e[0], (e[0], e[-1])
 
 
-def test_following_wall_only_dissipates_here(runs):
+@pytest.mark.parametrize("wall", ["follow", "follow/type"])
+def test_following_wall_only_dissipates_here(runs, wall):
     """boundary follow is the rest wall's potential with P_w relaxing (over tau = 2 ms) to its
     liquid neighbours' average, in the pair energy at the current P_w.  Not a conserved energy:
     a moving P_w changes U by dU/dP_w dP_w/dt, which a rising P_w could add; in this column the
     wall's pressures fall (the liquid's next to the solid is below the rest pressure) and the
-    total energy only falls (measured: by 1.07e-4 J/m over 2 ms, the rest wall's 4.3e-5, no rise)."""
-    e, ke = runs["follow"]
+    total energy only falls (measured: by 1.07e-4 J/m over 2 ms, the rest wall's 4.3e-5, no rise;
+    with one pressure per solid type, follow/type, likewise)."""
+    e, ke = runs[wall]
     rises = np.clip(np.diff(e), 0, None).sum()
     drop = e[0] - e[-1]
     assert drop > 0

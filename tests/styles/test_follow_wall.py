@@ -58,8 +58,8 @@ def tait_p(rho):
     return B * ((np.maximum(rho, RHO0) / RHO0) ** 7 - 1.0)
 
 
-def shepard_pressure(x, rho, liquid, solid):
-    """{solid index: sum_f P_f W_wf / sum_f W_wf} over the liquid within the support (2h)."""
+def shepard_sums(x, rho, liquid, solid):
+    """{solid index: (sum_f P_f W_wf, sum_f W_wf)} over the liquid within the support (2h)."""
     box = 5e-4
     out = {}
     for w in np.flatnonzero(solid):
@@ -70,8 +70,13 @@ def shepard_pressure(x, rho, liquid, solid):
         if not near.any():
             continue
         W = ref.kernel_f_df("wendland2", r[near] / H)[0]
-        out[w] = float(np.sum(tait_p(rho[liquid][near]) * W) / np.sum(W))
+        out[w] = (float(np.sum(tait_p(rho[liquid][near]) * W)), float(np.sum(W)))
     return out
+
+
+def shepard_pressure(x, rho, liquid, solid):
+    """{solid index: sum_f P_f W_wf / sum_f W_wf} over the liquid within the support (2h)."""
+    return {w: a / b for w, (a, b) in shepard_sums(x, rho, liquid, solid).items()}
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
@@ -95,6 +100,24 @@ def test_the_solids_pressure_relaxes_towards_its_liquid_neighbours(tmp_path, npr
         else:
             expect = P_DRY + (P0 - P_DRY) * (1.0 - 0.25) ** steps
         assert tait_p(rho[w]) == pytest.approx(expect, rel=1e-9, abs=1e-9), w
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_one_pressure_per_type_relaxes_towards_the_average_over_its_pairs(tmp_path, nprocs):
+    """boundary follow/type: every solid of the type relaxes alike, towards
+    sum_w sum_f P_f W_wf / sum_w sum_f W_wf over all its liquid-solid pairs (every rank's)."""
+    steps = 4
+    text, out = deck(tmp_path, steps=steps, boundary=f"boundary follow/type {4 * DT:g} {P_DRY:g}",
+                     nprocs_tag=f"type{nprocs}")
+    run_lmp(text, nprocs=nprocs)
+    dump = read_dump_last(out / "state.dump")
+    x = np.stack([dump["x"], dump["y"]], axis=1)
+    rho = dump["c_rho"]
+    liquid, solid = dump["type"] == 1, dump["type"] == 2
+    sums = np.array(list(shepard_sums(x, rho, liquid, solid).values()))
+    pbar = sums[:, 0].sum() / sums[:, 1].sum()
+    expect = pbar + (tait_p(1010.0) - pbar) * (1.0 - 0.25) ** steps
+    np.testing.assert_allclose(tait_p(rho[solid]), expect, rtol=1e-9)
 
 
 def test_the_set_up_call_keeps_the_state(tmp_path):

@@ -24,9 +24,9 @@ ADAMI_G = (300.0, -2000.0, 0.0)    # boundary adami: a body acceleration large e
 FOLLOW_RHO = {2: 1012.0, 3: 1006.0}    # boundary follow: the solids' densities, their wall pressures' state
 TAIT_EXTRA = {"delta": "delta 0.1", "momentum": "boundary mirror/momentum", "fixed": "boundary fixed",
               "rest": f"boundary rest {REST[0]} {REST[1]}", "adami": "boundary adami %g %g %g" % ADAMI_G,
-              "follow": "boundary follow 1e-3 2000.0"}
+              "follow": "boundary follow 1e-3 2000.0", "followtype": "boundary follow/type 1e-3 2000.0"}
 # lines after the coefficients of the named variants (the follow wall's state, set on the solids)
-TAIT_SET = {"follow": [f"set type {t} sph/rho {r}" for t, r in FOLLOW_RHO.items()]}
+TAIT_SET = {k: [f"set type {t} sph/rho {r}" for t, r in FOLLOW_RHO.items()] for k in ("follow", "followtype")}
 
 
 def set_lines(name):
@@ -76,15 +76,16 @@ def reference(name, x, v, rho, types):
         kw = {"delta": dict(delta=0.1), "momentum": dict(boundary="mirror/momentum"),
               "fixed": dict(boundary="fixed"), "rest": dict(boundary="rest", rest=REST),
               "adami": dict(boundary="adami", adami=np.array(ADAMI_G[:2])),
-              "follow": dict(boundary="follow")}.get("_".join(extra), {})
-        if "follow" in extra:    # the state the deck's set lines give the solids
+              "follow": dict(boundary="follow"),
+              "followtype": dict(boundary="follow")}.get("_".join(extra), {})    # the same at set-up
+        if "follow" in extra or "followtype" in extra:    # the state the deck's set lines give the solids
             rho = rho.copy()
             for t, r in FOLLOW_RHO.items():
                 rho[types == t] = r
         f, drho, vir = ref.tait(x, v, rho, types, config.M, box, kernel, H, coeff, solid=(2, 3),
                                 floor=(floor == "yes"), **kw)
         e = ref.rest_wall_energy(x, types, config.M, box, kernel, H, REST, (2, 3)) if "rest" in extra else 0.0
-        if "follow" in extra:    # the rest wall's potential at each solid's P_w (the floor: P_w >= 0)
+        if "follow" in extra or "followtype" in extra:    # the rest wall's potential at each solid's P_w
             B = C * C * RHO0 / 7.0
             rs = np.maximum(rho, RHO0) if floor == "yes" else rho
             pf = np.maximum(B * ((rs / RHO0) ** 7 - 1.0), 0.0) / rho ** 2
@@ -144,7 +145,7 @@ def run_style(d, data, name, newton="on", nprocs=1, stage="direct"):
 STYLE_NAMES = ["tait_wendland2_no", "tait_gaussian_no", "tait_cubic_yes", "tait_wendland2_yes",
                "tait_wendland2_yes_delta", "tait_wendland2_no_momentum", "tait_wendland2_yes_fixed",
                "tait_wendland2_yes_rest", "tait_cubic_no_rest", "tait_wendland2_yes_adami", "tait_cubic_no_adami",
-               "tait_wendland2_yes_follow", "tait_cubic_no_follow", "ipf_C0", "ipf_core", "wall", "core", "ivf", "ivf_smooth"]
+               "tait_wendland2_yes_follow", "tait_cubic_no_follow", "tait_wendland2_yes_followtype", "ipf_C0", "ipf_core", "wall", "core", "ivf", "ivf_smooth"]
 
 
 @pytest.mark.parametrize("name", STYLE_NAMES)

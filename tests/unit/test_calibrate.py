@@ -146,3 +146,19 @@ def test_the_rest_wall_at_the_second_spacing():
             assert abs(th - ref) < (2.05 if th > 50 else 3.5), (a2, th, ref)
     line = calibrate.deck_variables(calibrate.identify(theta=20.0, wall="rest_5e5"), wall="rest_5e5")
     assert "-var L0 5e-5" in line and "-var alpha2 0.000" in line
+
+
+def test_the_following_wall_with_one_pressure_per_type():
+    """The following wall with one pressure per solid type at L0 = 5e-5 m (sweep
+    cal_theta_follow_type_5e5_long: 120 ms, the angle from 90 ms; docs/calibration.md "A wall
+    that follows slowly"): monotone from > 130 to < 20 deg, every row steady and without a film;
+    --theta 20 gives its alpha2 with that wall's deck variables."""
+    t = calibrate.read_table(os.path.join(calibrate.TABLES, "theta_vs_alpha2_follow_type_5e5.csv"))
+    order = np.argsort(t["alpha2"])
+    assert np.all(np.diff(t["theta"][order]) < 0)
+    assert t["theta"].max() > 130 and t["theta"].min() < 20
+    assert np.all(t["film_fraction"] <= 0.01)
+    out = calibrate.identify(theta=20.0, wall="follow_type_5e5")
+    assert 6.2e-4 < out["alpha2"]["alpha2"] < 6.6e-4
+    line = calibrate.deck_variables(out, wall="follow_type_5e5")
+    assert "-var wallbc follow_type -var walltau 2e-3" in line and "-var L0 5e-5" in line

@@ -272,6 +272,8 @@ def test_the_bridge_table_reads_each_wall_s_own_calibration():
     assert bt.wall_table({"wallbc": "rest", "L0": 2.5e-5}) == "theta_vs_alpha2_rest.csv"
     assert bt.wall_table({"wallbc": "mirror", "L0": 5e-5}) == bt.CURRENT_WALL_TABLE
     assert bt.wall_table({}) == bt.CURRENT_WALL_TABLE
+    assert bt.wall_table({"wallbc": "follow_type", "L0": 5e-5}) == "theta_vs_alpha2_follow_type_5e5.csv"
+    assert bt.wall_table({"wallbc": "follow_type", "L0": 2.5e-5}) is None
     # walls without a calibration get no angle, not the mirror's
     for wall in ("follow", "adami"):
         assert bt.wall_table({"wallbc": wall, "L0": 5e-5}) is None
