@@ -2,7 +2,7 @@
 docs/calibration.md "A wall that follows slowly"): the rest-pressure wall whose pressure relaxes
 to its liquid neighbours' average.  What it must keep of the rest wall, and what it must add.
 
-- Free slip without the IVF: the 1.2 mm channel falls at -g t within the rest wall's bounds.
+- (Free slip without the IVF: tests/scenes/test_rest_wall.py, with the rest wall's bounds.)
 - A stretched bridge keeps its substrates: a bridge that starts its stretch at ~81 deg (U = 0.1
   m/s, top substrate moving, to a 3.6 mm gap; the mode map's) stays on both substrates on the
   following wall (measured: not ruptured at 3.54 mm); on the rest wall (its P_w fixed above the
@@ -10,13 +10,11 @@ to its liquid neighbours' average.  What it must keep of the rest wall, and what
   docs/bridge.md, "On the rest-pressure wall"), so the test fails there.  With one pressure per
   solid type (`-var wallbc follow_type`) its 80 deg bridge (starting at 73 deg) holds likewise.
 """
-import json
 from concurrent.futures import ThreadPoolExecutor
 
-import numpy as np
 import pytest
 
-from lmp_run import run_lmp, thermo_table
+from lmp_run import run_lmp
 from pylib.measure import BridgeRupture
 
 CORE = {"wallcore": 1.0, "wallcoreh": 0.5}
@@ -29,16 +27,6 @@ REST = {"wallbc": "rest", **CORE}
 # wall follow_type: its 80 deg of calibrate --wall follow_type_5e5 (the stretch starts at 73 deg)
 BRIDGE_80 = {"rest": 4.801e-4, "follow": 3.77e-4, "follow_type": 4.42e-4}
 BRIDGE = {"L0": 5e-5, "tequil": 0.015, "mode": "top", "U": 0.1, "gapmax": 3.6e-3, "nframes": 40}
-
-
-def test_the_following_wall_is_frictionless_without_the_ivf(tmp_path):
-    out = tmp_path / "channel"
-    v = dict(L0=5e-5, W=1.2e-3, Ly=5.0e-4, etastar=0.0, steps=12500, every=500, out=out, **FOLLOW)
-    th = thermo_table(run_lmp("inputs/channel.in", v))
-    t, vy = np.array(th["Time"]), np.array(th["c_vy"])
-    ratio = vy[t > 0] / (-json.load(open(out / "meta.json"))["g"] * t[t > 0])
-    assert np.all(ratio > 0.97) and np.all(ratio < 1.12), ratio
-    assert ratio[-1] == pytest.approx(1.0, abs=0.05), ratio
 
 
 def stretched_bridge(root, wall):

@@ -18,6 +18,9 @@ from pylib.measure import sessile
 
 REDUCED = {"L0": 5e-5, "R0": 6e-4, "Wp": 5e-3, "steps": 10000, "every": 500, "tdamp": 0.002}
 REST = {"wallbc": "rest", "wallcore": 1.0, "wallcoreh": 0.5}
+# the following walls (docs/calibration.md "A wall that follows slowly"), for the free-slip test
+FRICTIONLESS = {"rest": REST, "follow": dict(REST, wallbc="follow", walltau=2e-3),
+                "follow_type": dict(REST, wallbc="follow_type", walltau=2e-3)}
 
 
 def drop(tmp_path, name, **variables):
@@ -44,17 +47,19 @@ def test_the_angle_does_not_remember_how_the_drop_was_laid(tmp_path):
     assert abs(laid["theta"] - dropped["theta"]) < 1.5 + 2 * err, (laid["theta"], dropped["theta"], err)
 
 
-def test_the_rest_wall_is_frictionless_without_the_ivf(tmp_path):
+@pytest.mark.parametrize("wall", sorted(FRICTIONLESS))
+def test_the_rest_wall_is_frictionless_without_the_ivf(tmp_path, wall):
     """The 1.2 mm channel of tests/scenes/test_scenes.py with the rest wall and its core stop:
     with eta* = 0 the liquid falls freely for 10 ms (measured 1.004-1.053 of -g t, 1.008 at
-    the end; the mirror: 1.004-1.046, 1.006)."""
+    the end; the mirror: 1.004-1.046, 1.006); likewise on the following walls, per solid and per
+    type."""
     import json
 
     import numpy as np
 
     from lmp_run import thermo_table
     out = tmp_path / "channel"
-    v = dict(L0=5e-5, W=1.2e-3, Ly=5.0e-4, etastar=0.0, steps=12500, every=500, out=out, **REST)
+    v = dict(L0=5e-5, W=1.2e-3, Ly=5.0e-4, etastar=0.0, steps=12500, every=500, out=out, **FRICTIONLESS[wall])
     th = thermo_table(run_lmp("inputs/channel.in", v))
     t, vy = np.array(th["Time"]), np.array(th["c_vy"])
     ratio = vy[t > 0] / (-json.load(open(out / "meta.json"))["g"] * t[t > 0])
