@@ -107,8 +107,8 @@ inline void fluid_pair(const Consts &k, const CapsphPairCoeff &c, const IAtom &a
   }
   // IPF (IPF = 0 none, 1 attraction alone, 2 with the core): zero beyond 2 h2
   // (2 max(h1, h2) with the core) by the spline itself
-  o.evdwl = ENERGY && c.prest != 0.0 ? rest_wall_energy(c.mi, c.mj, c.prest, W) : 0.0;
-  if (ENERGY && c.follow != 0.0) o.evdwl = rest_wall_energy(c.mi, c.mj, pi_, W);    // pi_ = pj_ = the solid's
+  // the rest and the following wall's potential at the P/rho^2 both sides see (pi_ = pj_)
+  o.evdwl = ENERGY && (c.prest != 0.0 || c.follow != 0.0) ? rest_wall_energy(c.mi, c.mj, pi_, W) : 0.0;
   if (IPF == 2) {
     double fi;
     const double e = ipf_energy_force(r, c.alpha_ipf, k.C, k.D, k.h1, k.h2, fi);
@@ -488,8 +488,8 @@ template <class K, int IPF> double CapsphFluidBase::energy_pass()
           if (rsq >= c.cut_sph_sq) continue;
           double wf, wg;
           K::eval(sqrt(rsq) * k.ih, rsq * k.ihsq, wf, wg);
-          // follow: the solid's P/rho^2, floored as the pair's force floors it
-          const double pw = c.follow != 0.0 ? std::max(c.adami > 0.0 ? pfac[j] : pfac[i], c.pmin) : c.prest;
+          // the P/rho^2 both sides see, as fluid_pair forms it (follow: the solid's)
+          const double pw = std::max(c.prest + c.follow * (c.adami > 0.0 ? pfac[j] : pfac[i]), c.pmin);
           esum += (j < nlocal ? 1.0 : eghost) * rest_wall_energy(c.mi, c.mj, pw, k.norm * wf);
         }
       }

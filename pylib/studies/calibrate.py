@@ -142,19 +142,22 @@ def eta_for(av: float, tables: str = TABLES) -> float:
 
 # ------------------------------------------------------------------ collection
 
-def _results(sweeps: str, name: str):
+def sweep_results(sweeps: str, name: str) -> list:
+    """The finished cases (status DONE) of sweep ``name`` under ``sweeps``, rows of its results.csv."""
     path = os.path.join(sweeps, name, "results.csv")
     if not os.path.exists(path):
-        raise FileNotFoundError(f"{path}: run 'python -m pylib sweep {name}' first")
+        raise FileNotFoundError(f"{path}: no results table; run 'python -m pylib sweep {name}' first "
+                                "(or --collect-only)")
     with open(path) as fh:
         return [r for r in csv.DictReader(fh) if r.get("status") == "DONE"]
+
 
 
 def collect(sweeps: str = os.path.join(ROOT, "runs", "sweeps"), out: str = TABLES) -> dict:
     """Build the three tables and their plots from the calibration sweeps' results."""
     os.makedirs(out, exist_ok=True)
     files = {}
-    g = sorted(_results(sweeps, "cal_gamma"), key=lambda r: float(r["alpha1"]))
+    g = sorted(sweep_results(sweeps, "cal_gamma"), key=lambda r: float(r["alpha1"]))
     cols = {"alpha1": [float(r["alpha1"]) for r in g], "gamma": [float(r["gamma"]) for r in g],
             "gamma_err": [float(r["gamma_err"]) for r in g], "rho_bulk": [float(r["rho_bulk"]) for r in g]}
     files["gamma"] = write_csv(os.path.join(out, "gamma_vs_alpha1.csv"), cols, digits=6)
@@ -170,7 +173,7 @@ def collect(sweeps: str = os.path.join(ROOT, "runs", "sweeps"), out: str = TABLE
     ax.legend(fontsize=8)
     files["gamma_png"] = plots.save(fig, os.path.join(out, "gamma_vs_alpha1.png"))
 
-    e = sorted(_results(sweeps, "cal_eta"), key=lambda r: float(r["av"]))
+    e = sorted(sweep_results(sweeps, "cal_eta"), key=lambda r: float(r["av"]))
     cols = {"av": [float(r["av"]) for r in e], "eta": [float(r["eta_curv"]) for r in e],
             "eta_err": [float(r["sigma_eta_curv"]) for r in e],
             "eta_eq42": [float(r["eta_mean"]) for r in e], "eta_eq42_err": [float(r["sigma_eta_mean"]) for r in e],
@@ -195,10 +198,18 @@ def collect(sweeps: str = os.path.join(ROOT, "runs", "sweeps"), out: str = TABLE
     return files
 
 
-def _angle(r, key):
+def row_value(r, key):
     """A sweep row's value, NaN where it has none (a thin drop has no circle angle)."""
     v = r.get(key)
     return float(v) if v not in (None, "") else float("nan")
+
+
+
+def circle_or_area(r, key: str = "theta") -> float:
+    """A sessile row's ``key`` (theta, theta_err, theta_std) of the circle, or of the area/base
+    estimate (theta_area...) where the drop was too thin for a circle."""
+    circle = np.isfinite(row_value(r, "theta"))
+    return row_value(r, key if circle else key.replace("theta", "theta_area"))
 
 
 def collect_theta(sweeps: str, out: str = TABLES, wall: str = "mirror") -> dict:
@@ -208,14 +219,13 @@ def collect_theta(sweeps: str, out: str = TABLES, wall: str = "mirror") -> dict:
     with its area/base angle (``method`` area, the error its frames' standard error)."""
     files = {}
     w = wall_of(wall)
-    s = sorted(_results(sweeps, w["sweep"]), key=lambda r: float(r["alpha2"]))
-    s = [r for r in s if np.isfinite(_angle(r, "theta")) or np.isfinite(_angle(r, "theta_area"))]
-    circle = [np.isfinite(_angle(r, "theta")) for r in s]
-    pick = lambda r, c, k: _angle(r, k if c else k.replace("theta", "theta_area"))
+    s = sorted(sweep_results(sweeps, w["sweep"]), key=lambda r: float(r["alpha2"]))
+    s = [r for r in s if np.isfinite(row_value(r, "theta")) or np.isfinite(row_value(r, "theta_area"))]
+    circle = [np.isfinite(row_value(r, "theta")) for r in s]
     cols = {"alpha2": [float(r["alpha2"]) for r in s],
-            "theta": [pick(r, c, "theta") for r, c in zip(s, circle)],
-            "theta_err": [pick(r, c, "theta_err") for r, c in zip(s, circle)],
-            "theta_std": [pick(r, c, "theta_std") for r, c in zip(s, circle)],
+            "theta": [circle_or_area(r, "theta") for r in s],
+            "theta_err": [circle_or_area(r, "theta_err") for r in s],
+            "theta_std": [circle_or_area(r, "theta_std") for r in s],
             "method_circle": [1.0 if c else 0.0 for c in circle]}
     # the area/base estimate and the precursor film (pylib.measure.sessile), where the runs have them
     for k in ("theta_area", "film_fraction", "film_reach"):

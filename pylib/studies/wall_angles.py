@@ -19,14 +19,10 @@ import numpy as np
 
 from ..io import write_csv
 from ..report import plots
+from .calibrate import circle_or_area, row_value, sweep_results
 
 COLUMNS = ("alpha2", "L0", "t_start", "theta", "theta_err", "theta_std", "circle", "steady",
            "film_fraction", "paired_fraction")
-
-
-def _number(row, key):
-    v = row.get(key)
-    return float(v) if v not in (None, "") else float("nan")
 
 
 def table_rows(path: str, wall: str = "") -> list:
@@ -36,36 +32,29 @@ def table_rows(path: str, wall: str = "") -> list:
         table = list(csv.DictReader(fh))
     name = os.path.splitext(os.path.basename(path))[0]
     nan = float("nan")
-    return sorted(({"sweep": name, "wall": wall, "alpha2": _number(r, "alpha2"), "L0": nan, "t_start": nan,
-                    "theta": _number(r, "theta"), "theta_err": _number(r, "theta_err"),
-                    "theta_std": _number(r, "theta_std"), "circle": _number(r, "method_circle"), "steady": nan,
-                    "film_fraction": _number(r, "film_fraction"), "paired_fraction": nan} for r in table),
-                  key=lambda row: row["alpha2"])
+    return sorted(({"sweep": name, "wall": wall, "alpha2": row_value(r, "alpha2"), "L0": nan, "t_start": nan,
+                    "theta": row_value(r, "theta"), "theta_err": row_value(r, "theta_err"),
+                    "theta_std": row_value(r, "theta_std"), "circle": row_value(r, "method_circle"),
+                    "steady": nan, "film_fraction": row_value(r, "film_fraction"), "paired_fraction": nan}
+                   for r in table), key=lambda row: row["alpha2"])
 
 
 def sweep_rows(sweep_dir: str) -> list:
-    """The sessile cases of one sweep folder as dicts of COLUMNS plus ``sweep`` and ``wall``; a
-    calibration table's csv instead of a folder gives :func:`table_rows`."""
+    """The finished sessile cases of one sweep folder (calibrate.sweep_results) as dicts of
+    COLUMNS plus ``sweep`` and ``wall``; a calibration table's csv instead of a folder gives
+    :func:`table_rows`."""
     if sweep_dir.endswith(".csv") and os.path.isfile(sweep_dir):
         return table_rows(sweep_dir)
-    path = os.path.join(sweep_dir, "results.csv")
-    if not os.path.exists(path):
-        raise FileNotFoundError(f"{path}: no results table (run the sweep, or --collect-only)")
-    with open(path) as fh:
-        table = list(csv.DictReader(fh))
-    name = os.path.basename(os.path.normpath(sweep_dir))
-    rows = []
-    for r in table:
-        if r.get("status") != "DONE":
-            continue
-        circle = np.isfinite(_number(r, "theta"))
-        pick = (lambda key: _number(r, key)) if circle else (lambda key: _number(r, key.replace("theta", "theta_area")))
-        rows.append({"sweep": name, "wall": r.get("wallbc") or "mirror", "alpha2": _number(r, "alpha2"),
-                     "L0": _number(r, "L0"), "t_start": _number(r, "t_start"), "theta": pick("theta"),
-                     "theta_err": pick("theta_err"), "theta_std": pick("theta_std"),
-                     "circle": 1.0 if circle else 0.0, "steady": 1.0 if r.get("steady") == "steady" else 0.0,
-                     "film_fraction": _number(r, "film_fraction"),
-                     "paired_fraction": _number(r, "paired_fraction")})
+    folder = os.path.normpath(sweep_dir)
+    name = os.path.basename(folder)
+    rows = [{"sweep": name, "wall": r.get("wallbc") or "mirror", "alpha2": row_value(r, "alpha2"),
+             "L0": row_value(r, "L0"), "t_start": row_value(r, "t_start"),
+             "theta": circle_or_area(r, "theta"), "theta_err": circle_or_area(r, "theta_err"),
+             "theta_std": circle_or_area(r, "theta_std"),
+             "circle": 1.0 if np.isfinite(row_value(r, "theta")) else 0.0,
+             "steady": 1.0 if r.get("steady") == "steady" else 0.0,
+             "film_fraction": row_value(r, "film_fraction"), "paired_fraction": row_value(r, "paired_fraction")}
+            for r in sweep_results(os.path.dirname(folder), name)]
     return sorted(rows, key=lambda row: row["alpha2"])
 
 
