@@ -30,16 +30,22 @@ CURRENT_WALL_TABLE, OLD_WALL_TABLE = "theta_vs_alpha2.csv", "theta_vs_alpha2_old
 
 def wall_table(meta: dict):
     """The sessile calibration table of a run's liquid-solid wall (calibrate.WALLS): the
-    rest-pressure wall's at the run's spacing (its tables are at 2.5e-5 and 5e-5 m), the
-    mirror's (CURRENT_WALL_TABLE) for the mirror, the following wall's with one pressure per
-    type at 5e-5 m, None for a wall or spacing with no calibration (adami, follow: their angles
+    rest-pressure wall's at the run's spacing (its tables are at 2.5e-5 and 5e-5 m, with the core
+    of h_c = 0.5 L0), the mirror's (CURRENT_WALL_TABLE) for the mirror, the following wall's with
+    one pressure per type (with the core of 0.5 L0 at 5e-5 m), both with the core of 0.8 L0 at
+    5e-5 m, None for a wall, core or spacing with no calibration (adami, follow: their angles
     are then NaN, not the mirror's)."""
     wall = meta.get("wallbc") or "mirror"
     coarse = float(meta.get("L0", 0.0)) > 3.75e-5
+    core = float(meta.get("wallcoreh", 0.5)) if float(meta.get("wallcore", 1.0)) > 0.0 else 0.0
     if wall == "rest":
-        return WALLS["rest_5e5" if coarse else "rest"]["table"]
+        if core == 0.8:    # measured at 5e-5 m only
+            return WALLS["rest_core_5e5"]["table"] if coarse else None
+        return WALLS["rest_5e5" if coarse else "rest"]["table"] if core == 0.5 else None
     if wall == "follow_type":    # measured at 5e-5 m only
-        return WALLS["follow_type_5e5"]["table"] if coarse else None
+        if core == 0.8:
+            return WALLS["follow_core_5e5"]["table"] if coarse else None
+        return WALLS["follow_type_5e5"]["table"] if coarse and core == 0.5 else None
     return CURRENT_WALL_TABLE if wall.startswith("mirror") else None
 
 

@@ -52,6 +52,14 @@ WALLS = {
     "follow_type_5e5": {"table": "theta_vs_alpha2_follow_type_5e5.csv", "sweep": "cal_theta_follow_type_5e5_long",
                         "vars": "-var wallbc follow_type -var walltau 2e-3 -var wallcore 1 -var wallcoreh 0.5 "
                                 "-var L0 5e-5"},
+    # the rest and the following wall with a core that reaches past the close standoff (h_c = 0.8 L0),
+    # the decks' thin liquid (0.6 mm disc, 40 ms, the angle from 25 ms) at L0 = 5e-5 m:
+    # docs/calibration.md "A core that reaches the standoff"
+    "rest_core_5e5": {"table": "theta_vs_alpha2_rest_core_5e5.csv", "sweep": "cal_theta_rest_core_5e5_thin",
+                      "vars": "-var wallbc rest -var wallcore 1 -var wallcoreh 0.8 -var L0 5e-5"},
+    "follow_core_5e5": {"table": "theta_vs_alpha2_follow_core_5e5.csv", "sweep": "cal_theta_follow_core_5e5_thin",
+                        "vars": "-var wallbc follow_type -var walltau 2e-3 -var wallcore 1 -var wallcoreh 0.8 "
+                                "-var L0 5e-5"},
 }
 
 
@@ -227,8 +235,8 @@ def collect_theta(sweeps: str, out: str = TABLES, wall: str = "mirror") -> dict:
             "theta_err": [circle_or_area(r, "theta_err") for r in s],
             "theta_std": [circle_or_area(r, "theta_std") for r in s],
             "method_circle": [1.0 if c else 0.0 for c in circle]}
-    # the area/base estimate and the precursor film (pylib.measure.sessile), where the runs have them
-    for k in ("theta_area", "film_fraction", "film_reach"):
+    # the area/base estimate, the precursor film and the paired share (pylib.measure.sessile), where the runs have them
+    for k in ("theta_area", "film_fraction", "film_reach", "paired_fraction"):
         if all(r.get(k) not in (None, "") for r in s):
             cols[k] = [float(r[k]) for r in s]
     files["theta"] = write_csv(os.path.join(out, w["table"]), cols, digits=6)

@@ -4,7 +4,8 @@
 Reads the results tables of sweeps of sessile drops (inputs/sessile.in: disc radius R0; e.g.
 ``young_plate_approach``, ``young_plate_angles``, ``young_plate_fine``) and of tube equilibria
 (inputs/tube.in: width W; ``young_tube_width``, ``young_tube_angles``, ``young_tube_fine``); each
-sweep's scene is told by its size column.  One row a case: scene, size (R0 or W), L0, alpha2, the
+sweep's scene is told by its size column.  One row a case: the wall (``wallbc`` and, with a core,
+its ``h_c``: each wall is its own comparison), scene, size (R0 or W), L0, alpha2, the
 liquid's av (a column of the sweep or the case's meta.json), g,
 the side the angle is approached from (``alpha2_start`` > 0: from below), the angle with its
 blocked error and steadiness.  From the rows:
@@ -62,6 +63,15 @@ def liquid_av(t: dict, k: int, results_csv: str) -> float:
     raise ValueError(f"{results_csv}: case {t['case'][k]} has no av (neither a column nor in its meta.json)")
 
 
+def wall_of(t: dict, k: int) -> str:
+    """The liquid-solid wall of case ``k``: its ``wallbc`` and, with a core, ``h_c`` (a wall and its
+    core are one comparison; "" where the sweep names neither)."""
+    if "wallbc" not in t:
+        return ""
+    core = float(t["wallcore"][k]) if "wallcore" in t else 0.0
+    return f"{t['wallbc'][k]} h_c {float(t['wallcoreh'][k]):g}" if core > 0 and "wallcoreh" in t else str(t["wallbc"][k])
+
+
 def scene_rows(results_csv: str, scene: str | None = None) -> list:
     """The finished cases of one sweep's results table as rows of the Young table."""
     t = read_csv(results_csv)
@@ -74,7 +84,7 @@ def scene_rows(results_csv: str, scene: str | None = None) -> list:
     for k in range(len(t["case"])):
         if t["status"][k] != "DONE" or theta not in t:
             continue
-        rows.append({"scene": scene, "size_mm": 1e3 * float(t[size][k]), "L0": float(t["L0"][k]),
+        rows.append({"wall": wall_of(t, k), "scene": scene, "size_mm": 1e3 * float(t[size][k]), "L0": float(t["L0"][k]),
                      "alpha2": float(t["alpha2"][k]), "av": liquid_av(t, k, results_csv), "g": float(t["g"][k]),
                      "approach": "below" if float(t["alpha2_start"][k]) > 0 else "above",
                      "theta": float(t[theta][k]), "theta_err": float(t[err][k]),
@@ -90,7 +100,7 @@ def grouped(rows: list, key: tuple) -> dict:
     return dict(sorted(out.items()))
 
 
-LIMIT_KEY = ("scene", "L0", "alpha2", "av", "g", "approach")
+LIMIT_KEY = ("wall", "scene", "L0", "alpha2", "av", "g", "approach")
 
 
 def extrapolate(rows: list) -> list:
@@ -126,7 +136,7 @@ def largest(rows: list) -> dict:
             "steady": all(r["steady"] == "steady" for r in sel)}
 
 
-PAIR_KEY = ("L0", "alpha2", "av", "g")
+PAIR_KEY = ("wall", "L0", "alpha2", "av", "g")
 
 
 def pairs(rows: list) -> list:
@@ -144,7 +154,7 @@ def pairs(rows: list) -> list:
     return out
 
 
-SPACING_KEY = ("scene", "size_mm", "alpha2", "av", "g", "approach")
+SPACING_KEY = ("wall", "scene", "size_mm", "alpha2", "av", "g", "approach")
 
 
 def spacings(rows: list) -> list:
@@ -161,7 +171,7 @@ def spacings(rows: list) -> list:
 
 
 #: what makes two rows the same case: a later folder's row replaces an earlier one's
-CASE_KEY = ("scene", "size_mm", "L0", "alpha2", "av", "g", "approach")
+CASE_KEY = ("wall", "scene", "size_mm", "L0", "alpha2", "av", "g", "approach")
 ROW_FLOATS = ("size_mm", "L0", "alpha2", "av", "g", "theta", "theta_err")
 
 
@@ -171,7 +181,10 @@ def table_rows(young_csv: str) -> list:
     missing = [c for c in ("scene", "approach", "steady", "case") + ROW_FLOATS if c not in t]
     if missing:
         raise ValueError(f"{young_csv}: not a Young table (no column {', '.join(missing)})")
-    return [{"scene": str(t["scene"][k]), "size_mm": float(t["size_mm"][k]), "L0": float(t["L0"][k]),
+    def wall(k):    # a csv's empty cell reads back as NaN
+        w = t["wall"][k] if "wall" in t else ""
+        return "" if isinstance(w, float) and w != w else str(w)
+    return [{"wall": wall(k), "scene": str(t["scene"][k]), "size_mm": float(t["size_mm"][k]), "L0": float(t["L0"][k]),
              "alpha2": float(t["alpha2"][k]), "av": float(t["av"][k]), "g": float(t["g"][k]), "approach": str(t["approach"][k]),
              "theta": float(t["theta"][k]), "theta_err": float(t["theta_err"][k]),
              "steady": str(t["steady"][k]), "case": str(t["case"][k])} for k in range(len(t["case"]))]
@@ -211,7 +224,7 @@ def plot_sizes(path: str, rows: list, limits: list, pair_rows: list) -> str:
     style = {("plate", "above"): ("o", "C0"), ("plate", "below"): ("s", "C1"),
              ("tube", "above"): ("^", "C2"), ("tube", "below"): ("v", "C3")}
     # the size study: the (L0, alpha2, av) run at the most sizes and cases; the others are in the pairs
-    groups = grouped(rows, ("L0", "alpha2", "av"))
+    groups = grouped(rows, ("wall", "L0", "alpha2", "av"))
     grp = min(groups, key=lambda k: (-len({(r["scene"], r["size_mm"]) for r in groups[k]}), -len(groups[k])))
     for (scene, approach), (marker, color) in style.items():
         for g, fill in ((0.0, "none"), (9.8, color)):
@@ -222,10 +235,10 @@ def plot_sizes(path: str, rows: list, limits: list, pair_rows: list) -> str:
                         yerr=[r["theta_err"] for r in sel], fmt=marker, color=color, mfc=fill,
                         label=f"{scene} ({'R0' if scene == 'plate' else 'W'}), from {approach}, g = {g:g}")
             for m in limits:
-                if tuple(m[c] for c in LIMIT_KEY) == (scene,) + grp + (g, approach):
+                if tuple(m[c] for c in LIMIT_KEY) == (grp[0], scene) + grp[1:] + (g, approach):
                     xs = np.array([0.0, max(1.0 / s for s in m["sizes_mm"])])
                     ax.plot(xs, m["theta_inf"] + m["slope_deg_mm"] * xs, ":", color=color, lw=0.8)
-    ax.set_title(f"against size: L0 = {grp[0]:g} m, alpha2 = {grp[1]:g} J, av = {grp[2]:g}", fontsize=9)
+    ax.set_title(f"against size: {grp[0]} L0 = {grp[1]:g} m, alpha2 = {grp[2]:g} J, av = {grp[3]:g}", fontsize=8)
     ax.set_xlabel("1 / size [1/mm] (plate: disc radius R0; tube: width W)")
     ax.set_ylabel("static angle [deg]")
     ax.set_xlim(left=0.0)

@@ -162,3 +162,27 @@ def test_the_following_wall_with_one_pressure_per_type():
     assert 6.2e-4 < out["alpha2"]["alpha2"] < 6.6e-4
     line = calibrate.deck_variables(out, wall="follow_type_5e5")
     assert "-var wallbc follow_type -var walltau 2e-3" in line and "-var L0 5e-5" in line
+
+
+
+@pytest.mark.parametrize("wall,top,band,words", [
+    # the rest wall with the core of h_c = 0.8 L0 (sweep cal_theta_rest_core_5e5_thin; its drop of
+    # 2e-4 J stays off the plate and is not in the table)
+    ("rest_core_5e5", 125, (6.3e-4, 6.5e-4), "-var wallbc rest -var wallcore 1 -var wallcoreh 0.8 -var L0 5e-5"),
+    # the following wall with one pressure per type and that core (cal_theta_follow_core_5e5_thin)
+    ("follow_core_5e5", 130, (6.5e-4, 6.7e-4),
+     "-var wallbc follow_type -var walltau 2e-3 -var wallcore 1 -var wallcoreh 0.8 -var L0 5e-5"),
+])
+def test_the_walls_with_a_core_that_reaches_the_standoff(wall, top, band, words):
+    """The thin liquid's 0.6 mm drops at L0 = 5e-5 m, 40 ms, the angle from 25 ms
+    (docs/calibration.md "A core that reaches the standoff"): monotone from above ``top`` to below
+    15 deg without a film; --theta 20 gives an alpha2 in ``band`` with the wall's deck variables,
+    core included."""
+    t = calibrate.read_table(os.path.join(calibrate.TABLES, calibrate.WALLS[wall]["table"]))
+    order = np.argsort(t["alpha2"])
+    assert np.all(np.diff(t["theta"][order]) < 0)
+    assert t["theta"].max() > top and t["theta"].min() < 15
+    assert np.all(t["film_fraction"] <= 0.01)
+    out = calibrate.identify(theta=20.0, wall=wall)
+    assert band[0] < out["alpha2"]["alpha2"] < band[1]
+    assert words in calibrate.deck_variables(out, wall=wall)

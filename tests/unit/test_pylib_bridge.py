@@ -274,6 +274,13 @@ def test_the_bridge_table_reads_each_wall_s_own_calibration():
     assert bt.wall_table({}) == bt.CURRENT_WALL_TABLE
     assert bt.wall_table({"wallbc": "follow_type", "L0": 5e-5}) == "theta_vs_alpha2_follow_type_5e5.csv"
     assert bt.wall_table({"wallbc": "follow_type", "L0": 2.5e-5}) is None
+    # the core is part of the wall: h_c = 0.8 L0 has its own tables, another h_c none
+    core = {"wallbc": "follow_type", "wallcore": 1.0, "wallcoreh": 0.8}
+    assert bt.wall_table(dict(core, L0=5e-5)) == "theta_vs_alpha2_follow_core_5e5.csv"
+    assert bt.wall_table(dict(core, L0=2.5e-5)) is None
+    assert bt.wall_table(dict(core, L0=5e-5, wallcoreh=0.7)) is None
+    assert bt.wall_table({"wallbc": "rest", "L0": 5e-5, "wallcore": 1.0, "wallcoreh": 0.8}) == "theta_vs_alpha2_rest_core_5e5.csv"
+    assert bt.wall_table({"wallbc": "rest", "L0": 5e-5, "wallcore": 1.0, "wallcoreh": 0.7}) is None
     # walls without a calibration get no angle, not the mirror's
     for wall in ("follow", "adami"):
         assert bt.wall_table({"wallbc": wall, "L0": 5e-5}) is None

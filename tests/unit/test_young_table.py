@@ -146,3 +146,20 @@ def test_each_liquid_is_its_own_pair(tmp_path):
     d = json.load(open(files["json"]))
     assert sorted((q["av"], round(q["difference"], 6)) for q in d["pairs"]) == [(0.225, 0.7), (0.9, 0.7)]
     assert len(d["rows"]) == 4
+
+
+def test_each_wall_and_core_is_its_own_pair(tmp_path):
+    """The same alpha2 on two cores of one wall: two pairs, told apart by the wall column."""
+    for h, th in ((0.5, 73.6), (0.8, 79.4)):
+        for scene, size in (("plate", 9e-4), ("tube", 2.4e-3)):
+            d = tmp_path / f"{scene}{h}"
+            results(d, scene, [size], th + (0.3 if scene == "plate" else 0.0), 0.0, g=(0.0,), approach=(0.0,), alpha2=4.9e-4)
+            t = young_table.read_csv(str(d / "results.csv"))
+            n = len(t["case"])
+            t.update({"wallbc": ["rest"] * n, "wallcore": [1.0] * n, "wallcoreh": [h] * n})
+            write_csv(str(d / "results.csv"), t)
+    files = young_table.young_table(sorted(str(p) for p in tmp_path.iterdir()), str(tmp_path / "out"))
+    d = json.load(open(files["json"]))
+    assert sorted((q["wall"], round(q["difference"], 6)) for q in d["pairs"]) == [("rest h_c 0.5", 0.3), ("rest h_c 0.8", 0.3)]
+    again = young_table.young_table([files["csv"]], str(tmp_path / "out2"))
+    assert json.load(open(again["json"]))["pairs"] == d["pairs"]
