@@ -55,7 +55,10 @@ from .base import DumpAnalysis
 _KEYS = ("time", "step", "theta_left", "theta_right", "theta_mean", "theta_left_poly",
          "theta_right_poly", "method", "R", "h_left", "h_right", "h_cl", "substrate_y",
          "n_points", "rms", "v_column", "v_substrate", "noise_rms", "noise_median",
-         "x_left_line", "x_right_line")
+         "x_left_line", "x_right_line", "wall_gap_left", "wall_gap_right")
+#: a column farther than this (L0) from a wall over the middle of its height has left that wall:
+#: its meniscus does not meet it, and its angle is not a contact angle
+DETACHED_GAP = 2.5
 
 
 def liquid_wall_lines(liquid_xy, area, x_left: float, x_right: float, L0: float):
@@ -68,6 +71,18 @@ def liquid_wall_lines(liquid_xy, area, x_left: float, x_right: float, L0: float)
     left = surface.liquid_boundary(xy, area, band, 0, -1, L0)
     right = surface.liquid_boundary(xy, area, band, 0, +1, L0)
     return (left if math.isfinite(left) else x_left), (right if math.isfinite(right) else x_right)
+
+
+def wall_gaps(liquid_xy, x_left: float, x_right: float, L0: float) -> tuple:
+    """The column's distance (L0) from each wall's nominal surface over the middle of its height
+    (the band of :func:`liquid_wall_lines`): ~0.5-1.5 for a liquid on its walls, more for one
+    that has left them."""
+    xy = np.asarray(liquid_xy, dtype=float)[:, :2]
+    lo, hi = xy[:, 1].min(), xy[:, 1].max()
+    band = xy[(xy[:, 1] >= lo + 0.25 * (hi - lo)) & (xy[:, 1] <= lo + 0.6 * (hi - lo)), 0]
+    if not band.size:
+        return float("nan"), float("nan")
+    return float((band.min() - x_left) / L0), float((x_right - band.max()) / L0)
 
 
 def liquid_noise(x, v, L0: float, v_substrate=None, cell: float = 3.0) -> dict:
@@ -208,11 +223,13 @@ class TubeMeniscus(DumpAnalysis):
         liq = self.liquid(frame)
         col = liq.select(geometry.largest_cluster(liq.x, self.link * self.L0))
         xl, xr = self.x_left, self.x_right
+        gaps = wall_gaps(col.x, xl, xr, self.L0)
         if self.wall_line == "liquid":
             xl, xr = liquid_wall_lines(col.x, self.areas(col), xl, xr, self.L0)
         a = meniscus(col.x, self.areas(col), xl, xr, self.L0, self.skip_layers,
                      self.poly_deg, self.smoothing)
         a.update(x_left_line=xl, x_right_line=xr)
+        a["wall_gap_left"], a["wall_gap_right"] = gaps
         sub = frame.types == self.substrate_type if self.substrate_type is not None else None
         a.update(time=frame.time, step=frame.step,
                  substrate_y=float(frame.x[sub, 1].mean()) if sub is not None and sub.any() else float("nan"))
@@ -241,6 +258,13 @@ class TubeMeniscus(DumpAnalysis):
         for k in ("theta_left", "theta_right", "theta_mean", "v_t", "Ca", "noise_rms", "noise_median"):
             s.update(window_statistics(r[k][sel], k))
         s.update(angle_steadiness(r.time[sel], r.theta_mean[sel], self.drift_tolerance))
+        gap = np.fmax(r.wall_gap_left[sel], r.wall_gap_right[sel])
+        s["n_detached"] = int((gap > DETACHED_GAP).sum())
+        if s["n_detached"]:
+            s["steady"] = "detached"
+            s["note_detached"] = (f"{s['n_detached']} of the window's {int(sel.sum())} frames have no liquid within "
+                                  f"{DETACHED_GAP:g} L0 of a wall over the middle of the column (up to "
+                                  f"{np.nanmax(gap):.1f} L0): the column left the wall, and its angle is not a contact angle")
         s.update(mean_contact_line_speed(r.time[sel], r.h_cl[sel], eta, gamma))
         dv = r.v_column[sel] - r.v_substrate[sel]
         s["column_minus_substrate"] = float(stats.nanmean(dv))

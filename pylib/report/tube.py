@@ -64,6 +64,8 @@ def summary_line(a) -> str:
     line = (f"tube ({s['direction']}): theta = {s['theta_mean']:.2f} +- {s['theta_mean_err']:.2g} deg "
             f"(left {s['theta_left']:.2f}, right {s['theta_right']:.2f}), v_t = {s['v_t']:.3g} m/s, "
             f"Ca = {s['Ca']:.3g}, {s['n_frames']} frames")
+    if s.get("n_detached"):
+        line += f"; DETACHED: {s['note_detached']}"
     qs = a.theta_s_source
     if qs:
         line = (f"quasi-static angle from {qs['run_dir']}: {qs['theta_mean']:.2f} deg "

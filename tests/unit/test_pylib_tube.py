@@ -185,3 +185,18 @@ def test_skip_layers_option_overrides_the_runs_and_keeps_a_circle_right(tmp_path
     assert a.results.theta_mean[0] == pytest.approx(60.0, abs=2.0)
     with pytest.raises(ValueError, match="skip_layers"):
         tube.TubeMeniscus(make_run(tmp_path, [column(60.0, 1e-3)]), skip_layers=-1)
+
+
+@pytest.mark.parametrize("theta", [60.0, 110.0])
+def test_a_column_that_left_its_walls_is_flagged_not_measured_silently(tmp_path, theta):
+    """A column 5 spacings off both walls (a non-wetting liquid that left them) gets
+    steady = 'detached' and a note in the summary line; the same column on its walls does not."""
+    on = column(theta, 1e-3)
+    off = on[(on[:, 0] > XL + 5 * L0) & (on[:, 0] < XR - 5 * L0)]
+    a = tube.TubeMeniscus(make_run(tmp_path / "on", [on, on]), t_start=0.0).run()
+    assert a.results.summary["n_detached"] == 0 and a.results.summary["steady"] != "detached"
+    assert a.results.wall_gap_left[0] == pytest.approx(0.5, abs=0.2)
+    b = tube.TubeMeniscus(make_run(tmp_path / "off", [off, off]), t_start=0.0).run()
+    s = b.results.summary
+    assert s["n_detached"] == 2 and s["steady"] == "detached"
+    assert "DETACHED" in report.summary_line(b) and "left the wall" in report.summary_line(b)

@@ -24,11 +24,11 @@ def run_of(tmp_path, angles, heights, v_liquid, v_sub, noise_v=0.0, seed=0):
     for k, liq in enumerate(liquids):
         sub = np.array([(XL + (i + 0.5) * L0, liq[:, 1].min() - (j + 1) * L0)
                         for i in range(int((XR - XL) / L0)) for j in range(3)])
-        # a dump keeps its atom count: the frames with fewer liquid particles get wall
-        # particles far outside the tube instead
+        # a dump keeps its atom count and each id its type (the reader takes the types of the
+        # first frame): the frames with fewer liquid particles put the rest in a small cluster
+        # outside the tube, which the column's largest cluster leaves out
         pad = np.column_stack([np.full(nmax - len(liq), XL - 3.5 * L0), np.linspace(-1e-3, -0.5e-3, nmax - len(liq))])
-        w_k = np.vstack([w, pad])
-        xy = np.vstack([liq, w_k, sub])
+        xy = np.vstack([liq, pad, w, sub])
         n = len(xy)
         vel = np.zeros((n, 3))
         nl = len(liq)
@@ -36,7 +36,7 @@ def run_of(tmp_path, angles, heights, v_liquid, v_sub, noise_v=0.0, seed=0):
         vel[:nl, :2] += rng.normal(0.0, noise_v, (nl, 2))
         vel[n - len(sub):, 1] = v_sub
         frames.append({"step": 1000 * k, "pos": np.column_stack([xy, np.zeros(n)]), "vel": vel,
-                       "type": np.r_[np.ones(nl), 2 * np.ones(len(w_k)), 3 * np.ones(len(sub))],
+                       "type": np.r_[np.ones(nmax), 2 * np.ones(len(w)), 3 * np.ones(len(sub))],
                        "c_rho": np.full(n, 1000.0), "v_P": np.zeros(n)})
     path = str(tmp_path / "tube.dump")
     io.write_dump(path, frames, (XL - 4 * L0, -1.5e-3, -L0 / 2), (XR + 4 * L0, 3e-3, L0 / 2))
