@@ -29,6 +29,11 @@ def forces_at_start(tmp_path, **variables):
     dump = f"dump forces all custom 1 {out}/forces.dump id type x y z fy c_rho\ndump_modify forces sort id format float %.17g\nrun 0\n"
     text, n = re.subn(r"^run \$\(v_steps-v_ndamp\)$", dump, text, flags=re.M)
     assert n == 1, "inputs/sessile.in: its last run line moved; update this test"
+    # the forces are compared at the same positions with and without the core: the deck's start
+    # gap, which would lift the disc clear of a core this long (setup/model.lmp), is set to 0
+    model = "include inputs/include/setup/model.lmp\n"
+    assert text.count(model) == 1, "inputs/sessile.in: its model include moved; update this test"
+    text = text.replace(model, model + "variable startgap delete\nvariable startgap equal 0.0\n")
     run_lmp(text, dict(variables, R0=2e-4, steps=0, out=out, g=G))
     meta = json.load(open(out / "meta.json"))
     lines = open(out / "forces.dump").read().split("\n")
