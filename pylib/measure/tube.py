@@ -61,13 +61,19 @@ _KEYS = ("time", "step", "theta_left", "theta_right", "theta_mean", "theta_left_
 DETACHED_GAP = 2.5
 
 
+def middle_band(xy) -> tuple:
+    """The heights from a quarter to 60 % of the column: clear of the substrate's corner and of
+    the meniscus."""
+    lo, hi = xy[:, 1].min(), xy[:, 1].max()
+    return lo + 0.25 * (hi - lo), lo + 0.6 * (hi - lo)
+
+
 def liquid_wall_lines(liquid_xy, area, x_left: float, x_right: float, L0: float):
     """The liquid's own boundary along the two walls (:func:`pylib.core.surface.liquid_boundary`)
     over the middle of the column's height (from a quarter to 60% of it: clear of the substrate's
     corner and of the meniscus); a wall whose line cannot be measured keeps its nominal surface."""
     xy = np.asarray(liquid_xy, dtype=float)[:, :2]
-    lo, hi = xy[:, 1].min(), xy[:, 1].max()
-    band = (lo + 0.25 * (hi - lo), lo + 0.6 * (hi - lo))
+    band = middle_band(xy)
     left = surface.liquid_boundary(xy, area, band, 0, -1, L0)
     right = surface.liquid_boundary(xy, area, band, 0, +1, L0)
     return (left if math.isfinite(left) else x_left), (right if math.isfinite(right) else x_right)
@@ -78,8 +84,8 @@ def wall_gaps(liquid_xy, x_left: float, x_right: float, L0: float) -> tuple:
     (the band of :func:`liquid_wall_lines`): ~0.5-1.5 for a liquid on its walls, more for one
     that has left them."""
     xy = np.asarray(liquid_xy, dtype=float)[:, :2]
-    lo, hi = xy[:, 1].min(), xy[:, 1].max()
-    band = xy[(xy[:, 1] >= lo + 0.25 * (hi - lo)) & (xy[:, 1] <= lo + 0.6 * (hi - lo)), 0]
+    lo, hi = middle_band(xy)
+    band = xy[(xy[:, 1] >= lo) & (xy[:, 1] <= hi), 0]
     if not band.size:
         return float("nan"), float("nan")
     return float((band.min() - x_left) / L0), float((x_right - band.max()) / L0)

@@ -51,13 +51,18 @@ def layer_counts(fr, meta: dict) -> tuple:
     return int((d < CLOSE).sum()), int(((d >= CLOSE) & (d < FIRST)).sum())
 
 
-def run_row(run_dir: str, frames: int = 5) -> dict:
-    """The counts averaged over a run's last ``frames`` frames, with the scene and the wall."""
-    meta = read_meta(run_dir)
+def dump_of(run_dir: str) -> str:
+    """The run's dump: the first of DUMPS that exists."""
     path = next((os.path.join(run_dir, n) for n in DUMPS if os.path.exists(os.path.join(run_dir, n))), None)
     if path is None:
         raise FileNotFoundError(f"{run_dir}: no {', '.join(DUMPS)}")
-    last = list(dump.frames(path))[-frames:]
+    return path
+
+
+def run_row(run_dir: str, frames: int = 5) -> dict:
+    """The counts averaged over a run's last ``frames`` frames, with the scene and the wall."""
+    meta = read_meta(run_dir)
+    last = list(dump.frames(dump_of(run_dir)))[-frames:]
     counts = np.array([layer_counts(fr, meta) for fr in last], float)
     close, first = counts.mean(0)
     size = meta.get("R0") if meta.get("scene") == "sessile" else meta.get("x_wall_right")
@@ -71,9 +76,8 @@ def run_series(run_dir: str) -> dict:
     """The counts in every frame of a run, with its angle where its analysis has one
     (``analysis/tube_meniscus.csv``'s theta_mean or ``analysis/sessile_angles.csv``'s theta)."""
     meta = read_meta(run_dir)
-    path = next(os.path.join(run_dir, n) for n in DUMPS if os.path.exists(os.path.join(run_dir, n)))
     t, close, first = [], [], []
-    for fr in dump.frames(path):
+    for fr in dump.frames(dump_of(run_dir)):
         c, f = layer_counts(fr, meta)
         t.append(fr.time), close.append(c), first.append(f)
     out = {"time": np.array(t), "close": np.array(close, float), "first": np.array(first, float)}
